@@ -9,7 +9,7 @@
 // (0 → 1), and thresholded at 0.5. The binary image is then segmented as a user would: the largest
 // 6-connected foreground component is kept (noise speckle elsewhere is dropped) and the background pockets
 // it encloses (not 6-connected to the image border) are filled. grainshape::imaging::label_surfaces meshes
-// it (marching tetrahedra) and grainshape::characterise computes convexity and the dimension-based indices
+// it (marching tetrahedra; vertex placement --surface, default smooth) and grainshape::characterise computes convexity and the dimension-based indices
 // from the minimum-volume box and the least-squares and minimum-volume enclosing ellipsoids.
 //
 // Errors are against the analytic ellipsoid: convexity 1, S, I, L = 150, 210, 300, Krumbein sphericity
@@ -20,7 +20,7 @@
 // 0.85 GB, is the 6.5-million-triangle mesh of σ_blur 5, σ_noise 0.4 under characterise. Deterministic: one
 // fixed seed per (σ_blur, σ_noise), single-threaded; a single case re-run gives the sweep's rows.
 //
-// Usage: image_noise_blur [OUT.csv [BLUR NOISE]] [--noise-before-blur]  (default: stdout, every case; BLUR
+// Usage: image_noise_blur [OUT.csv [BLUR NOISE]] [--noise-before-blur] [--surface M]  (default: stdout, every case; BLUR
 // NOISE runs one case; --noise-before-blur adds the noise to the binary image before the blur).
 // Progress goes to stderr.
 // CSV: blur_sigma,noise_sigma,voxels,components,kept_voxels,filled_voxels,faces,hull_vertices,source,
@@ -196,10 +196,12 @@ int main(int argc, char** argv) {
   // --noise-before-blur: the other reading of the thesis's protocol — noise added to the binary image,
   // then blurred, then thresholded (the default adds the noise to the blurred image).
   bool noise_first = false;
+  imaging::SmoothSurfaceOptions surface; // --surface smooth|thin_plate|staircase (default smooth)
   {
     int k = 1;
     for (int i = 1; i < argc; ++i) {
       if (std::string(argv[i]) == "--noise-before-blur") noise_first = true;
+      else if (std::string(argv[i]) == "--surface" && i + 1 < argc) surface.method = imaging::surface_method_from_string(argv[++i]);
       else argv[k++] = argv[i];
     }
     argc = k;
@@ -274,7 +276,9 @@ int main(int argc, char** argv) {
       image.dims = g.n;
       image.labels.assign(mask.begin(), mask.end());
       std::vector<std::uint8_t>().swap(mask);
-      imaging::LabelSurfaceResult surf = imaging::label_surfaces(image, {});
+      imaging::LabelSurfaceOptions lo;
+      lo.surface = surface;
+      imaging::LabelSurfaceResult surf = imaging::label_surfaces(image, lo);
       image.labels = {};
       if (surf.surfaces.size() != 1) {
         std::fprintf(stderr, "image_noise_blur: expected one particle, got %zu\n", surf.surfaces.size());

@@ -679,6 +679,45 @@ def extreme_shapes():
     fig.tight_layout(); save(fig, "extreme_shapes")
 
 
+def image_surfaces():
+    """Label surfaces of voxelised ellipsoids against the analytic solid: every method and peer."""
+    r = rows("image_surfaces.csv")
+    methods = (("staircase", "C7", "x", "staircase (before)"), ("smooth", "C0", "o", "smooth (default, σ 1.5)"),
+               ("smooth_sigma1", "C9", ".", "smooth σ 1"), ("smooth_sigma2", "C4", ".", "smooth σ 2"),
+               ("thin_plate", "C1", "s", "thin plate (Lempitsky)"), ("skimage_raw", "C3", "v", "skimage MC raw"),
+               ("skimage_gauss1", "C5", "^", "skimage MC Gaussian σ 1"), ("vtk_flying_edges", "C2", "d", "VTK discrete flying edges"))
+    panels = (("area_err", "area error", True, (0.015, 0.005)), ("volume_err", "volume error", True, (0.005,)),
+              ("sphericity_err", "Wadell sphericity error", True, (0.01, 0.003)),
+              ("convexity", "1 − convexity", "conv", (0.01, 0.005)), ("total_H_err", "∫H dA error (jet)", True, (0.05,)),
+              ("roundness_err", "Wadell roundness error vs fine mesh", True, (0.05,)),
+              ("seconds", "CPU seconds per label (ours)", "time", ()))
+    fig, axes = plt.subplots(2, 4, figsize=(20, 9))
+    for ax, (key, title, mode, bounds) in zip(axes.flat, panels):
+        for m, colour, marker, label in methods:
+            sel = [x for x in r if x["method"] == m and x[key] not in ("", "nan")]
+            if not sel:
+                continue
+            c = [float(x["c"]) for x in sel]
+            if mode == "conv":
+                y = [max(1 - float(x["convexity"]), 1e-5) for x in sel]
+            elif mode == "time":
+                y = [float(x["seconds"]) for x in sel]
+            else:
+                y = [max(abs(float(x[key])), 1e-5) for x in sel]
+            ax.loglog(c, y, marker, color=colour, ms=4, alpha=0.8, label=label)
+        for b in bounds:
+            ax.axhline(b, color="k", lw=0.7, ls="-.")
+        ax.axvline(8, color="k", lw=0.5, ls=":")
+        ax.axvline(20, color="k", lw=0.5, ls=":")
+        ax.set_xlabel("smallest semi-axis c [voxels] (a = 2–2.5c)")
+        ax.set_title(title + (" (dash-dot: targets)" if bounds else ""), fontsize=9)
+    axes.flat[0].legend(fontsize=7)
+    axes.flat[-1].axis("off")
+    fig.suptitle("voxelised ellipsoids 5:3:2, 4:3:2 and 5:3:2 on 1×1×1.5 voxels, random orientation and offset, 2 per size: "
+                 "|error| against the analytic solid (1e-5 drawn for 0)", fontsize=10)
+    fig.tight_layout(); save(fig, "image_surfaces")
+
+
 CHARTS = (
     ("mass_properties_accuracy.csv", mass_properties),
     ("convex_hull_cost.csv", convex_hull),
@@ -691,6 +730,7 @@ CHARTS = (
     ("clump_union_estimators.csv", clump_union_estimators),
     ("curvature_accuracy.csv", curvature_accuracy),
     ("shape_distribution_matching.csv", shape_distribution_matching),
+    ("image_surfaces.csv", image_surfaces),
     ("image_noise_blur.csv", image_noise_blur),
     ("image_noise_blur_before.csv", image_noise_blur_before),
     ("roughness_agreement.csv", roughness_agreement),

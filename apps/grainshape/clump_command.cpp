@@ -59,7 +59,7 @@ CLI::App* add_clump_command(CLI::App& app, ClumpCommandOptions& o) {
   c->add_option("--json", o.json_path, "Write the JSON report to this file instead of stdout");
   c->add_flag("--no-quality", o.no_quality, "Skip the grid and Hausdorff quality metrics");
   c->add_flag("--timing", o.timing, "Report the generator's wall-clock time as \"seconds\" (the one value that differs between runs)");
-  add_input_options(c, o.input, "--image-voxel-size"); // --voxel-size is edt's
+  add_input_options(c, o.input, "--image-voxel-size", "--image-surface"); // --voxel-size is edt's, --surface the output
   return c;
 }
 

@@ -52,6 +52,7 @@ LoadedInput load_image(const std::string& path, const InputOptions& o) {
   imaging::LabelSurfaceOptions surfaces;
   surfaces.min_voxels = o.min_voxels;
   surfaces.labels = o.labels;
+  surfaces.surface.method = imaging::surface_method_from_string(o.surface);
   // Streamed: memory near one slice plus the open labels' boxes, not the whole image (docs/imaging.md).
   imaging::StreamedLabelSurfaceResult streamed = imaging::label_surfaces_streamed(path, read, surfaces);
   LoadedInput out;
@@ -63,10 +64,16 @@ LoadedInput load_image(const std::string& path, const InputOptions& o) {
                             {"voxel_count", st.voxel_count},
                             {"voxel_volume", s.voxel_volume},
                             {"mesh_volume", s.mesh_volume},
+                            {"surface", imaging::to_string(s.method)},
+                            {"under_resolved", s.under_resolved},
                             {"touches_border", st.touches_border},
                             {"voxel_size", vec3(streamed.voxel_size)},
                             {"box_min", st.box_min},
                             {"box_max", st.box_max}});
+    if (s.under_resolved)
+      out.info.back()["warning"] = "under-resolved: " + std::to_string(st.voxel_count) + " voxels (below " +
+                                   std::to_string(imaging::under_resolved_voxels) +
+                                   "); area, sphericity, curvature and roundness are unreliable (docs/imaging.md)";
     out.particles.push_back(Particle{path, "label " + std::to_string(st.label), std::move(s.mesh)});
   }
   if (out.particles.empty()) throw IOError(path + ": no labels to mesh (all background, filtered or below --min-voxels)");
@@ -207,7 +214,8 @@ CLI::Validator finite_range(double lo, double hi, bool lo_open, bool hi_open) {
   return finite_validator(lo, hi, lo_open, hi_open, what.str());
 }
 
-void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_size_flag) {
+void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_size_flag,
+                       const std::string& surface_flag) {
 #ifdef GRAINSHAPE_HAVE_IMAGING // imaging module (issue 9)
   cmd->add_option_function<std::vector<double>>(
          voxel_size_flag,
@@ -221,6 +229,10 @@ void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_
   cmd->add_option("--min-voxels", o.min_voxels, "Labelled images: skip labels with fewer voxels (default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--labels", o.labels, "Labelled images: only these labels, e.g. 1,2,5 (default all)")->delimiter(',');
+  cmd->add_option(surface_flag, o.surface,
+                  "Labelled images: surface placement: smooth (default; blurred indicator at the volume-preserving "
+                  "level, kept within the voxels), thin_plate (Lempitsky 2010) or staircase (voxel-edge midpoints)")
+      ->check(CLI::IsMember({"smooth", "thin_plate", "staircase"}));
   cmd->add_option("--reconstruction", o.reconstruction,
                   "Point clouds (.xyz, .ply without faces): advancing_front (default) or hull")
       ->check(CLI::IsMember({"advancing_front", "hull"}));
@@ -230,6 +242,7 @@ void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_
   (void)cmd;
   (void)o;
   (void)voxel_size_flag;
+  (void)surface_flag;
 #endif
 }
 

@@ -37,6 +37,7 @@ struct InputOptions {
   std::vector<double> voxel_size;    ///< images: 1 value (isotropic) or 3 (x y z); empty = the file's
   std::int64_t min_voxels = 1;       ///< images: skip labels with fewer voxels
   std::vector<std::uint32_t> labels; ///< images: only these labels (empty = all)
+  std::string surface = "smooth";    ///< images: smooth | thin_plate | staircase (imaging::SurfaceMethod)
   std::string reconstruction = "advancing_front"; ///< point clouds: advancing_front | hull
   int neighbours = 18;               ///< point clouds: k for normal estimation and orientation
   /// Drop vertices in no face from every particle, with a warning line per particle: they are not part
@@ -66,9 +67,10 @@ struct LoadedInput {
 LoadedInput load_input(const std::string& path, const InputOptions& options);
 
 /// Registers --voxel-size (or `voxel_size_flag`, e.g. "--image-voxel-size" where --voxel-size is taken),
-/// --min-voxels, --labels, --reconstruction and --neighbours on `cmd` (only when the imaging module is
+/// --min-voxels, --labels, --surface (or `surface_flag`), --reconstruction and --neighbours on `cmd` (only when the imaging module is
 /// built).
-void add_input_options(CLI::App* cmd, InputOptions& options, const std::string& voxel_size_flag = "--voxel-size");
+void add_input_options(CLI::App* cmd, InputOptions& options, const std::string& voxel_size_flag = "--voxel-size",
+                       const std::string& surface_flag = "--surface");
 
 /// Option validators that reject NaN: CLI11's PositiveNumber, NonNegativeNumber and Range accept it (every
 /// comparison with NaN is false), so `--obb-tolerance nan` would pass the command line. A bad value is a

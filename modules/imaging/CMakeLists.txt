@@ -15,6 +15,7 @@ grainshape_add_module(NAME imaging
     src/image_io_tiff.cpp
     src/label_surfaces.cpp
     src/label_surfaces_streamed.cpp
+    src/smooth_indicator.cpp
     src/tet_mesh.cpp
     src/tet_mesh_io.cpp
     src/tet_mesh_gmsh.cpp

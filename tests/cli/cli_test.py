@@ -981,7 +981,17 @@ def test_info_image():
                 labels[x + 6 * (y + 5 * z)] = 4
     labels[5 + 6 * (4 + 5 * 4)] = 9
     image = write_mhd(os.path.join(WORK, "block"), dims, labels, spacing=(0.5, 1, 2))
+    # The default (smooth) surface: closed, its volume the voxels' (volume-preserving level), and flagged
+    # as under-resolved (27 voxels).
     doc, _ = info_json(image, "--min-voxels", "2")
+    q = doc["particles"][0]
+    check(q["closed"] and q["manifold"] and q["outward"], "smooth: closed, manifold, outward")
+    img = q["image"]
+    check(img["surface"] == "smooth" and img["under_resolved"] is True and "under-resolved" in img["warning"],
+          f"smooth image entry: {img}")
+    close(img["mesh_volume"], 27 * 0.5 * 1 * 2, 1e-6, "smooth: mesh volume = voxel volume")
+    # The staircase: flat faces half a voxel beyond the outer centres.
+    doc, _ = info_json(image, "--min-voxels", "2", "--surface", "staircase")
     names = [q["name"] for q in doc["particles"]]
     check(names == ["label 4"], f"one particle 'label 4' (label 9 below --min-voxels), got {names}")
     q = doc["particles"][0]
@@ -994,7 +1004,9 @@ def test_info_image():
     lo, hi = q["bbox"]["min"], q["bbox"]["max"]
     for a, h in enumerate((0.5, 1, 2)):
         close(hi[a] - lo[a], 3 * h, 1e-12, f"extent along axis {a}")
-    doc, _ = info_json(image, "--voxel-size", "1")
+    check(img["surface"] == "staircase", "--surface staircase")
+    run("info", image, "--surface", "cubes", expect=1)
+    doc, _ = info_json(image, "--voxel-size", "1", "--surface", "staircase")
     check([q["name"] for q in doc["particles"]] == ["label 4", "label 9"], "both labels by default")
     check(doc["particles"][1]["image"]["touches_border"] is True, "label 9 is on the image's last layer")
     close(doc["particles"][0]["bbox"]["max"][2] - doc["particles"][0]["bbox"]["min"][2], 3, 1e-12, "--voxel-size 1")

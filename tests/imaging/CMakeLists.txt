@@ -3,6 +3,7 @@ find_package(TIFF REQUIRED) # and the TIFF test writes its stacks
 grainshape_add_test_suite(grainshape_imaging_tests
   SOURCES
     label_surfaces_test.cpp
+    smooth_surfaces_test.cpp
     image_io_test.cpp
     tiff_test.cpp
     tet_mesh_test.cpp

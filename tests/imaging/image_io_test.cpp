@@ -217,8 +217,19 @@ TEST_CASE("shared images: TIFF and MetaImage give identical meshes", "[imaging][
       CHECK(check_mesh(a.surfaces[i].mesh, co).is_valid_solid());
       CHECK_FALSE(a.surfaces[i].statistics.touches_border);
     }
+    LabelSurfaceOptions stair;
+    stair.surface.method = SurfaceMethod::Staircase;
+    const LabelSurfaceResult st = label_surfaces(mhd, stair);
+    for (std::size_t i = 0; i < c.labels; ++i) {
+      // Smooth (default): the volume-preserving level gives the voxels' volume; the surface stays within
+      // half a voxel of the staircase's faces along every axis.
+      CHECK_THAT(a.surfaces[i].mesh_volume, WithinRel(a.surfaces[i].voxel_volume, 1e-6));
+      const Eigen::Vector3d e1 = a.surfaces[i].mesh.V.colwise().maxCoeff() - a.surfaces[i].mesh.V.colwise().minCoeff();
+      const Eigen::Vector3d e0 = st.surfaces[i].mesh.V.colwise().maxCoeff() - st.surfaces[i].mesh.V.colwise().minCoeff();
+      for (int a3 = 0; a3 < 3; ++a3) CHECK_THAT(e1[a3], WithinAbs(e0[a3], c.h));
+    }
     if (std::string(c.stem) == "Binary_3D_Cube") {
-      const LabelSurface& s = a.surfaces[0];
+      const LabelSurface& s = st.surfaces[0];
       CHECK(s.statistics.voxel_count == 101 * 101 * 101);
       CHECK_THAT(s.voxel_volume, WithinRel(20.2 * 20.2 * 20.2, 1e-12));
       const Eigen::Vector3d ext = s.mesh.V.colwise().maxCoeff() - s.mesh.V.colwise().minCoeff();
@@ -229,7 +240,7 @@ TEST_CASE("shared images: TIFF and MetaImage give identical meshes", "[imaging][
       CHECK(s.mesh_volume < s.voxel_volume);
     }
     if (std::string(c.stem) == "Binary_3D_Cuboid") {
-      const LabelSurface& s = a.surfaces[0];
+      const LabelSurface& s = st.surfaces[0];
       CHECK(s.statistics.voxel_count == 81 * 41 * 21);
       const Eigen::Vector3d ext = s.mesh.V.colwise().maxCoeff() - s.mesh.V.colwise().minCoeff();
       std::vector<double> e{ext[0], ext[1], ext[2]};

@@ -205,9 +205,10 @@ TEST_CASE("streamed meshing holds a slice and the open boxes, not the image", "[
     INFO(path << ": peak " << r.peak_buffer_bytes << " bytes of " << image_bytes);
     REQUIRE(r.surfaces.size() == 3200);
     CHECK(r.image_bytes == image_bytes);
-    CHECK(r.peak_buffer_bytes >= 2 * slice_bytes + 64 * 27); // the decoded slice, the byte slice, one layer of boxes
+    // The decoded slice, the byte slice, one layer of boxes (each the cube plus one voxel around it: 5³).
+    CHECK(r.peak_buffer_bytes >= 2 * slice_bytes + 64 * 125);
     CHECK(r.peak_buffer_bytes < image_bytes / 20);
-    if (!compress) CHECK(r.peak_buffer_bytes < 2 * slice_bytes + 64 * 27 + 1024);
+    if (!compress) CHECK(r.peak_buffer_bytes < 2 * slice_bytes + 64 * 125 + 1024);
     for (const LabelSurface& s : r.surfaces) {
       REQUIRE(s.statistics.voxel_count == 27);
       CHECK(s.voxel_volume == 27.0);

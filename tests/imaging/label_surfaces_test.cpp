@@ -29,15 +29,19 @@ void require_valid_solid(const Mesh& m, bool self_intersections = false) {
   if (self_intersections) CHECK(c.self_intersecting_face_pairs == 0);
 }
 
-LabelSurface only_surface(const LabelImage& im) {
-  LabelSurfaceResult r = label_surfaces(im);
+// These tests pin the staircase placement (edge midpoints); tests/imaging/smooth_surfaces_test.cpp
+// covers the default, smooth one.
+LabelSurface only_surface(const LabelImage& im, SurfaceMethod method = SurfaceMethod::Staircase) {
+  LabelSurfaceOptions o;
+  o.surface.method = method;
+  LabelSurfaceResult r = label_surfaces(im, o);
   REQUIRE(r.surfaces.size() == 1);
   return std::move(r.surfaces[0]);
 }
 
 } // namespace
 
-TEST_CASE("a single voxel gives a closed outward octahedron-like surface at the right place", "[imaging]") {
+TEST_CASE("staircase: a single voxel gives a closed outward octahedron-like surface at the right place", "[imaging]") {
   LabelImage im;
   im.dims = {1, 1, 1};
   im.voxel_size = {0.5, 2.0, 3.0};
@@ -66,12 +70,16 @@ TEST_CASE("diagonal voxel contacts still give a manifold surface", "[imaging]") 
   im.labels[im.index(2, 2, 1)] = 1; // ... and (1,1,0)–(2,2,1) touch at a corner
   im.labels[im.index(0, 2, 2)] = 1; // isolated
   im.labels[im.index(2, 0, 2)] = 2;
-  const LabelSurfaceResult r = label_surfaces(im);
-  REQUIRE(r.surfaces.size() == 2);
-  for (const LabelSurface& s : r.surfaces) require_valid_solid(s.mesh, true);
+  for (SurfaceMethod m : {SurfaceMethod::Staircase, SurfaceMethod::Smooth, SurfaceMethod::ThinPlate}) {
+    LabelSurfaceOptions o;
+    o.surface.method = m;
+    const LabelSurfaceResult r = label_surfaces(im, o);
+    REQUIRE(r.surfaces.size() == 2);
+    for (const LabelSurface& s : r.surfaces) require_valid_solid(s.mesh, true);
+  }
 }
 
-TEST_CASE("sphere volume converges to 4/3 pi r^3 as voxels shrink", "[imaging]") {
+TEST_CASE("staircase: sphere volume converges to 4/3 pi r^3 as voxels shrink", "[imaging]") {
   const double exact = 4.0 / 3.0 * M_PI;
   double previous = 1;
   for (double h : {0.2, 0.1, 0.05}) {
@@ -87,7 +95,7 @@ TEST_CASE("sphere volume converges to 4/3 pi r^3 as voxels shrink", "[imaging]")
   CHECK(previous < 0.01);
 }
 
-TEST_CASE("ellipsoid and box volumes converge, anisotropic voxels match isotropic ones", "[imaging]") {
+TEST_CASE("staircase: ellipsoid and box volumes converge, anisotropic voxels match isotropic ones", "[imaging]") {
   const Eigen::Vector3d r(1.5, 1.0, 0.5);
   const double exact = 4.0 / 3.0 * M_PI * r.prod();
   const LabelSurface iso = only_surface(test::ellipsoid_image(r, {0.05, 0.05, 0.05}));
@@ -145,6 +153,7 @@ TEST_CASE("label statistics, border flags, label filter and min_voxels", "[imagi
 
   LabelSurfaceOptions o;
   o.min_voxels = 10;
+  o.surface.method = SurfaceMethod::Staircase;
   LabelSurfaceResult r = label_surfaces(im, o);
   REQUIRE(r.surfaces.size() == 2);
   CHECK(r.surfaces[0].statistics.label == 3);
@@ -172,7 +181,9 @@ TEST_CASE("label statistics, border flags, label filter and min_voxels", "[imagi
 
 TEST_CASE("meshing is deterministic", "[imaging]") {
   const LabelImage im = test::ellipsoid_image({1, 0.7, 0.4}, {0.1, 0.1, 0.1});
-  const Mesh a = only_surface(im).mesh, b = only_surface(im).mesh;
-  CHECK(a.V == b.V);
-  CHECK(a.F == b.F);
+  for (SurfaceMethod m : {SurfaceMethod::Staircase, SurfaceMethod::Smooth, SurfaceMethod::ThinPlate}) {
+    const Mesh a = only_surface(im, m).mesh, b = only_surface(im, m).mesh;
+    CHECK(a.V == b.V);
+    CHECK(a.F == b.F);
+  }
 }

@@ -27,7 +27,8 @@ void for_each_voxel(LabelArray& slice, std::int64_t nx, std::int64_t ny, F&& f) 
 
 struct OpenBox {
   LabelStatistics stats;
-  LabelImage grid; // the label's bounding box, 1 = the label, 0 = not
+  I3 lo{}, hi{};   // the grid's voxel range: the label's bounding box plus one voxel, inside the image
+  LabelImage grid; // over [lo, hi]: 1 = the label, 2 = another label (not background), 0 = background
   bool open = false;
 };
 
@@ -36,6 +37,7 @@ struct OpenBox {
 StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, const ImageReadOptions& read,
                                                    const LabelSurfaceOptions& options) {
   if (options.min_voxels < 1) throw InvalidInputError("label surfaces: min_voxels must be at least 1");
+  internal::require_valid(options.surface);
   if (read.voxel_size && (!((*read.voxel_size).array() > 0).all() || !read.voxel_size->allFinite()))
     throw InvalidInputError(path + ": voxel size must be positive and finite");
   StreamedLabelSurfaceResult result;
@@ -78,7 +80,12 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
       result.skipped_labels.push_back(s.label);
       continue;
     }
-    boxes.push_back(OpenBox{s, {}, false});
+    OpenBox ob{s, {}, {}, {}, false};
+    for (int a = 0; a < 3; ++a) {
+      ob.lo[a] = std::max<std::int64_t>(0, s.box_min[a] - 1);
+      ob.hi[a] = std::min<std::int64_t>(d[a] - 1, s.box_max[a] + 1);
+    }
+    boxes.push_back(ob);
   }
   all.clear();
   result.surfaces.resize(boxes.size());
@@ -92,13 +99,13 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
   std::int64_t first = d[2], last_z = -1;
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     index.emplace(boxes[b].stats.label, b);
-    first = std::min(first, boxes[b].stats.box_min[2]);
-    last_z = std::max(last_z, boxes[b].stats.box_max[2]);
+    first = std::min(first, boxes[b].lo[2]);
+    last_z = std::max(last_z, boxes[b].hi[2]);
   }
   std::vector<std::size_t> by_start(boxes.size());
   for (std::size_t b = 0; b < boxes.size(); ++b) by_start[b] = b;
   std::stable_sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
-    return boxes[a].stats.box_min[2] < boxes[b].stats.box_min[2];
+    return boxes[a].lo[2] < boxes[b].lo[2];
   });
   std::vector<std::size_t> active;
   std::size_t next_open = 0, open_bytes = 0;
@@ -107,10 +114,9 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
   reader->skip(first);
   for (std::int64_t k = first; k <= last_z; ++k) {
     if (!reader->next(slice)) throw IOError(path + ": the image changed between the two passes (fewer slices)");
-    while (next_open < by_start.size() && boxes[by_start[next_open]].stats.box_min[2] == k) {
+    while (next_open < by_start.size() && boxes[by_start[next_open]].lo[2] == k) {
       OpenBox& ob = boxes[by_start[next_open++]];
-      const auto& s = ob.stats;
-      ob.grid.dims = {s.box_max[0] - s.box_min[0] + 1, s.box_max[1] - s.box_min[1] + 1, s.box_max[2] - s.box_min[2] + 1};
+      ob.grid.dims = {ob.hi[0] - ob.lo[0] + 1, ob.hi[1] - ob.lo[1] + 1, ob.hi[2] - ob.lo[2] + 1};
       ob.grid.origin = header.origin;
       ob.grid.voxel_size = header.voxel_size;
       ob.grid.labels = LabelArray(static_cast<std::size_t>(ob.grid.num_voxels()), 0, 1);
@@ -120,32 +126,31 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
     }
     peak = std::max(peak, slice.size() * static_cast<std::size_t>(slice.bytes_per_label()) + reader->buffer_bytes() +
                               open_bytes);
-    if (!active.empty()) {
-      std::uint32_t last_label = options.background;
-      OpenBox* target = nullptr;
-      for_each_voxel(slice, d[0], d[1], [&](std::int64_t i, std::int64_t j, std::uint32_t l) {
-        if (l == options.background) return;
-        if (l != last_label) {
-          last_label = l;
-          auto it = index.find(l);
-          target = it == index.end() || !boxes[it->second].open ? nullptr : &boxes[it->second];
+    // Each open box copies its window of the slice: 1 = its label, 2 = another label, 0 = background.
+    for (std::size_t b : active) {
+      OpenBox& ob = boxes[b];
+      const std::uint32_t own = ob.stats.label;
+      const auto& g = ob.grid.dims;
+      std::uint8_t* dst = ob.grid.labels.data8().data() + static_cast<std::size_t>(g[0] * g[1] * (k - ob.lo[2]));
+      for (std::int64_t j = ob.lo[1]; j <= ob.hi[1]; ++j)
+        for (std::int64_t i = ob.lo[0]; i <= ob.hi[0]; ++i, ++dst) {
+          const std::uint32_t l = slice.get(static_cast<std::size_t>(i + d[0] * j));
+          *dst = l == own ? 1 : l == options.background ? 0 : 2;
         }
-        if (target == nullptr) return;
-        const auto& lo = target->stats.box_min;
-        const auto& g = target->grid.dims;
-        target->grid.labels.data8()[static_cast<std::size_t>((i - lo[0]) + g[0] * ((j - lo[1]) + g[1] * (k - lo[2])))] = 1;
-      });
     }
     for (std::size_t a = 0; a < active.size();) {
       OpenBox& ob = boxes[active[a]];
-      if (ob.stats.box_max[2] != k) {
+      if (ob.hi[2] != k) {
         ++a;
         continue;
       }
       LabelSurface& surface = result.surfaces[active[a]];
       surface.statistics = ob.stats;
       surface.voxel_volume = static_cast<double>(ob.stats.voxel_count) * voxel;
-      surface.mesh = internal::mesh_label_box(ob.grid, ob.stats.box_min, 1, ob.stats.box_min, ob.stats.box_max);
+      surface.mesh = internal::mesh_label_box(ob.grid, ob.lo, 1, 0, ob.stats.box_min, ob.stats.box_max,
+                                              options.surface);
+      surface.method = options.surface.method;
+      surface.under_resolved = ob.stats.voxel_count < under_resolved_voxels;
       surface.mesh_volume = signed_volume(surface.mesh);
       open_bytes -= ob.grid.labels.size();
       ob.grid.labels.clear();

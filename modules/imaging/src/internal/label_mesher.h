@@ -17,8 +17,13 @@ namespace grainshape::imaging::internal {
 /// image), read from `grid`, whose voxel (i, j, k) is image voxel (i, j, k) + `offset` and which covers the
 /// box; grid.origin and grid.voxel_size are the whole image's. With offset 0 and grid = the image this is
 /// label_surface; a cropped grid gives the bit-identical mesh (same vertices, faces and order).
+/// Voxels of the grid that are neither `label` nor `background` are other grains (see label_surface).
 Mesh mesh_label_box(const LabelImage& grid, const std::array<std::int64_t, 3>& offset, std::uint32_t label,
-                    const std::array<std::int64_t, 3>& lo, const std::array<std::int64_t, 3>& hi);
+                    std::uint32_t background, const std::array<std::int64_t, 3>& lo,
+                    const std::array<std::int64_t, 3>& hi, const SmoothSurfaceOptions& surface);
+
+/// \throw InvalidInputError for parameters outside their documented ranges.
+void require_valid(const SmoothSurfaceOptions& surface);
 
 /// Counts voxel (i, j, k) of label `l` in its statistics (voxel count, bounding box), adding the entry on
 /// first sight; `last` caches the previous voxel's entry (runs of one label are the common case). `Map` is
