@@ -382,7 +382,8 @@ def image_noise_blur(name="image_noise_blur", order="noise added after the blur"
         ax.set_ylabel("|error| vs analytic ellipsoid (1e-6 drawn for 0)")
         ax.set_title(title + " (dash-dot: thesis bound per σ_blur)", fontsize=9)
         ax.legend(fontsize=5.5, ncol=1 if q == "convexity" else 2)
-    fig.suptitle(f"ellipsoid 300×150×210 voxels, rotated, Gaussian blur and noise ({order}), threshold 0.5, largest component",
+    fig.suptitle(f"ellipsoid 300×150×210 voxels, rotated, Gaussian blur and noise ({order}), threshold 0.5, largest component"
+                 + ("" if "staircase" in order else "; smooth surface"),
                  fontsize=10)
     fig.tight_layout(); save(fig, name)
 
@@ -390,6 +391,15 @@ def image_noise_blur(name="image_noise_blur", order="noise added after the blur"
 def image_noise_blur_before():
     """The same study with the noise added to the binary image before the blur."""
     image_noise_blur("image_noise_blur_before", "noise added before the blur")
+
+
+def image_noise_blur_staircase():
+    """The study on the staircase surface (SurfaceMethod::Staircase), as measured before the smooth one."""
+    image_noise_blur("image_noise_blur_staircase", "noise added after the blur; staircase surface")
+
+
+def image_noise_blur_before_staircase():
+    image_noise_blur("image_noise_blur_before_staircase", "noise added before the blur; staircase surface")
 
 
 def roughness_agreement():
@@ -682,9 +692,10 @@ def extreme_shapes():
 def image_surfaces():
     """Label surfaces of voxelised ellipsoids against the analytic solid: every method and peer."""
     r = rows("image_surfaces.csv")
-    methods = (("staircase", "C7", "x", "staircase (before)"), ("smooth", "C0", "o", "smooth (default, σ 1.5)"),
-               ("smooth_sigma1", "C9", ".", "smooth σ 1"), ("smooth_sigma2", "C4", ".", "smooth σ 2"),
-               ("thin_plate", "C1", "s", "thin plate (Lempitsky)"), ("skimage_raw", "C3", "v", "skimage MC raw"),
+    methods = (("staircase", "C7", "x", "staircase (before)"), ("smooth", "C0", "o", "smooth (default, σ = 0.55√R in [1, 2])"),
+               ("smooth_sigma1", "C9", ".", "smooth σ 1"), ("smooth_sigma1.5", "C8", ".", "smooth σ 1.5"),
+               ("smooth_sigma2", "C4", ".", "smooth σ 2"), ("smooth_sigma3", "C6", ".", "smooth σ 3"),
+               ("thin_plate", "C1", "s", "thin plate (Lempitsky)"), ("skimage_raw", "C3", "v", "skimage MC raw (= VTK flying edges)"),
                ("skimage_gauss1", "C5", "^", "skimage MC Gaussian σ 1"), ("vtk_flying_edges", "C2", "d", "VTK discrete flying edges"))
     panels = (("area_err", "area error", True, (0.015, 0.005)), ("volume_err", "volume error", True, (0.005,)),
               ("sphericity_err", "Wadell sphericity error", True, (0.01, 0.003)),
@@ -733,6 +744,8 @@ CHARTS = (
     ("image_surfaces.csv", image_surfaces),
     ("image_noise_blur.csv", image_noise_blur),
     ("image_noise_blur_before.csv", image_noise_blur_before),
+    ("image_noise_blur_staircase.csv", image_noise_blur_staircase),
+    ("image_noise_blur_before_staircase.csv", image_noise_blur_before_staircase),
     ("roughness_agreement.csv", roughness_agreement),
     ("decimation_accuracy.csv", decimation_accuracy),
     ("fidelity_sweep.csv", fidelity_sweep),

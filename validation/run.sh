@@ -13,7 +13,18 @@ mkdir -p "$here/results"
 [ -x "$build/validation/roughness_agreement" ] && "$build/validation/roughness_agreement" "$here/results/roughness_agreement.csv" "$here/../../shared/data"
 [ -x "$build/validation/clump_accuracy" ] && (cd "$here/results" && "$build/validation/clump_accuracy" "$here/../../shared/data")
 [ -x "$build/validation/curvature_accuracy" ] && "$build/validation/curvature_accuracy" > "$here/results/curvature_accuracy.csv"
+if [ -x "$build/validation/image_surfaces" ]; then
+  # Peers (skimage, VTK) mesh the same images; their meshes are measured by the same functions as ours.
+  images=$(mktemp -d)
+  "$build/validation/image_surfaces" /dev/null --write-images "$images" --images-only
+  /usr/bin/python3 "$here/image_surfaces_peers.py" "$images"
+  cp "$images/peer_times.csv" "$here/results/image_surfaces_peer_times.csv"
+  "$build/validation/image_surfaces" "$here/results/image_surfaces.csv" --peers "$images" --sigmas 1,1.5,2,3
+  rm -rf "$images"
+fi
 [ -x "$build/validation/image_noise_blur" ] && "$build/validation/image_noise_blur" "$here/results/image_noise_blur.csv"
+[ -x "$build/validation/image_noise_blur" ] && "$build/validation/image_noise_blur" "$here/results/image_noise_blur_staircase.csv" --surface staircase
+[ -x "$build/validation/image_noise_blur" ] && "$build/validation/image_noise_blur" "$here/results/image_noise_blur_before_staircase.csv" --noise-before-blur --surface staircase
 [ -x "$build/validation/image_noise_blur" ] && "$build/validation/image_noise_blur" "$here/results/image_noise_blur_before.csv" --noise-before-blur
 [ -x "$build/validation/shape_distribution_matching" ] && "$build/validation/shape_distribution_matching" "$here/../../shared/data" "$here/results"
 [ -x "$build/validation/ternary_emd_speed" ] && "$build/validation/ternary_emd_speed" > "$here/results/ternary_emd_speed.csv"

@@ -272,7 +272,7 @@ double automatic_blur_sigma(std::int64_t voxel_count, const Eigen::Vector3d& vox
   const double h = voxel_size.minCoeff();
   const double volume = static_cast<double>(std::max<std::int64_t>(voxel_count, 1)) * voxel_size.prod() / (h * h * h);
   const double r = std::cbrt(3 * volume / (4 * M_PI));
-  return std::clamp(0.55 * std::sqrt(r), 1.0, 3.0);
+  return std::clamp(0.55 * std::sqrt(r), 1.0, 2.0);
 }
 
 std::string to_string(SurfaceMethod method) {

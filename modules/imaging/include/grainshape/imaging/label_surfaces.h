@@ -78,7 +78,7 @@ struct SmoothSurfaceOptions {
   double tolerance = 1e-6;
 };
 
-/// The Smooth method's default blur, in voxels of the finest axis: 0.55·sqrt(R) clamped to [1, 3], R the
+/// The Smooth method's default blur, in voxels of the finest axis: 0.55·sqrt(R) clamped to [1, 2], R the
 /// radius in voxels of the sphere of the label's volume. The voxel staircase of a smooth surface of
 /// radius R has terraces up to ~sqrt(2R) voxels long (where the surface is nearly parallel to a voxel
 /// face), which a blur much narrower than a terrace leaves as ripples that curvature and roundness
@@ -88,9 +88,10 @@ struct SmoothSurfaceOptions {
 double automatic_blur_sigma(std::int64_t voxel_count, const Eigen::Vector3d& voxel_size);
 
 /// Labels with fewer voxels than this are under-resolved for surface-derived indices (area,
-/// sphericity, curvature, roundness): validation/image_surfaces measures the Smooth surface of voxelised
-/// ellipsoids with fewer voxels off by more than the targets (area 1.5 %, sphericity 0.01).
-inline constexpr std::int64_t under_resolved_voxels = 2000;
+/// sphericity, curvature, roundness): on validation/image_surfaces the Smooth surface of voxelised
+/// ellipsoids misses area 1.5 % or Wadell sphericity 0.01 up to 1,003 voxels (smallest semi-axis 4) and
+/// meets both in every case above (equivalent-sphere radius 6.4 voxels and more).
+inline constexpr std::int64_t under_resolved_voxels = 1100;
 
 struct LabelSurfaceOptions {
   /// Labels with fewer voxels are skipped (listed in LabelSurfaceResult::skipped_labels).
