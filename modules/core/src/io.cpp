@@ -22,10 +22,18 @@ namespace io_detail {
 
 void fail(const std::string& path, const std::string& what) { throw IOError(path + ": " + what); }
 
+void warn(const ReadOptions& options, const std::string& path, const std::string& what) {
+  if (options.warnings != nullptr) options.warnings->push_back(path + ": " + what);
+}
+
 std::string read_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto status = fs::status(path, ec);
+  // status() reports ELOOP (and EACCES on a folder of the path) as an unknown type, which exists()
+  // would call "not found".
+  if (ec && ec.value() == ELOOP) fail(path, "symlink loop (too many levels of symbolic links)");
+  if (ec && ec.value() != ENOENT && ec.value() != ENOTDIR) fail(path, "cannot access the file: " + ec.message());
   if (!fs::exists(status)) fail(path, "file not found");
   if (fs::is_directory(status)) fail(path, "is a directory, not a mesh file");
   if (!fs::is_regular_file(status)) fail(path, "not a regular file (device, pipe or socket)");
@@ -295,7 +303,7 @@ namespace {
 
 using namespace io_detail;
 
-enum class Format { Stl, Obj, Ply, Off, Assimp };
+enum class Format { Stl, Obj, Ply, Off, Gltf, ThreeMf, Assimp };
 
 bool has_ply_magic(std::string_view data) {
   return data.size() >= 4 && data.substr(0, 3) == "ply" && (data[3] == '\n' || data[3] == '\r');
@@ -319,6 +327,8 @@ Format choose_reader(const std::string& path, const std::string& data) {
   if (ext == "obj") return Format::Obj;
   if (ext == "ply") return Format::Ply; // the PLY reader reports the missing magic
   if (ext == "off") return Format::Off;
+  if (ext == "gltf" || ext == "glb" || looks_like_glb(data)) return Format::Gltf;
+  if (ext == "3mf") return Format::ThreeMf;
   if (assimp_reads(ext)) return Format::Assimp;
   if (looks_like_stl(data)) return Format::Stl;
   if (looks_like_obj(data)) return Format::Obj;
@@ -346,7 +356,8 @@ auto guarded(const std::string& path, F&& body) -> decltype(body()) {
 
 ParticleSet read_any(const std::string& path, const ReadOptions& options, bool split) {
   const std::string data = read_file(path);
-  switch (choose_reader(path, data)) {
+  const Format format = choose_reader(path, data);
+  switch (format) {
   case Format::Stl: return read_stl(path, data, options);
   case Format::Obj: return read_obj(path, data, options, split);
   case Format::Ply: {
@@ -359,6 +370,14 @@ ParticleSet read_any(const std::string& path, const ReadOptions& options, bool s
     set[0].mesh = read_off(path, data, options);
     return set;
   }
+  case Format::Gltf:
+  case Format::ThreeMf:
+    try {
+      return format == Format::Gltf ? read_gltf(path, data, options) : read_3mf(path, data, options);
+    } catch (const NotCoreGeometry& e) {
+      warn(options, path, std::string(e.what()) + "; read by assimp instead (32-bit float coordinates)");
+      return read_assimp(path, options);
+    }
   case Format::Assimp: return read_assimp(path, options);
   }
   fail(path, "internal error: no reader");
@@ -429,8 +448,17 @@ std::vector<FileFormat> supported_formats() {
   ours("obj", "Wavefront OBJ (exact doubles: shortest round-trip decimals, at most 17 digits)", true);
   ours("ply", "Stanford polygon file, ASCII and binary (64-bit double coordinates)", true);
   ours("off", "Object File Format (exact doubles: shortest round-trip decimals, at most 17 digits)", true);
+  // Read by our double-precision readers, written by assimp (32-bit floats): no exact round trip.
+  for (const char* ext : {"3mf", "glb", "gltf"})
+    formats[ext] = FileFormat{ext, "", true, false, false, "grainshape/assimp"};
+  formats["3mf"].description = "3D Manufacturing Format (read: core geometry in double precision; written by assimp)";
+  formats["glb"].description = "glTF 2.0 binary (read: core geometry in double precision; written by assimp)";
+  formats["gltf"].description = "glTF 2.0 JSON (read: core geometry in double precision; written by assimp)";
   for (const auto& f : assimp_formats()) {
-    if (formats.count(f.extension)) continue;
+    if (auto it = formats.find(f.extension); it != formats.end()) {
+      if (it->second.backend == "grainshape/assimp") it->second.writable = !f.export_id.empty();
+      continue;
+    }
     formats[f.extension] = FileFormat{f.extension, f.description, f.readable, !f.export_id.empty(), false, "assimp"};
   }
   std::vector<FileFormat> out;

@@ -1,4 +1,5 @@
-// Wavefront OBJ reader (v, vn, f with v/vt/vn forms and negative indices, o/g groups) and writer.
+// Wavefront OBJ reader (v, vn, f with v/vt/vn forms and negative indices, o/g groups, '\' line
+// continuation) and writer.
 #include "internal/io_detail.h"
 
 #include <map>
@@ -27,6 +28,10 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
   }
   LineReader lines(data);
   std::string_view line;
+  std::string joined; // a logical line made of physical lines that end with '\'
+  std::size_t line_number = 0;
+  std::size_t texcoords = 0;                       // vt entries
+  std::size_t dangling_normals = 0, dangling_texcoords = 0, first_dangling_line = 0;
   RawMesh all;
   std::vector<double> normals;                 // vn entries
   std::vector<std::int64_t> normal_of_vertex;  // vn index per v, -1 unknown
@@ -37,8 +42,30 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
   std::size_t current = 0;
   std::vector<Corner> corners;
 
-  const auto where = [&] { return "OBJ line " + std::to_string(lines.line_number()) + ": "; };
+  const auto where = [&] { return "OBJ line " + std::to_string(line_number) + ": "; };
+  const auto continues = [](std::string_view l) {
+    while (!l.empty() && (l.back() == ' ' || l.back() == '\t')) l.remove_suffix(1);
+    return !l.empty() && l.back() == '\\';
+  };
   while (lines.next(line)) {
+    line_number = lines.line_number();
+    if (continues(line)) {
+      // A trailing backslash joins the next line (LineReader has already dropped a CR before the LF).
+      joined.clear();
+      std::string_view part = line;
+      for (;;) {
+        const bool more = continues(part);
+        if (more) {
+          part = part.substr(0, part.rfind('\\'));
+          joined.append(part);
+          joined += ' ';
+        } else {
+          joined.append(part);
+        }
+        if (!more || !lines.next(part)) break;
+      }
+      line = joined;
+    }
     if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     const auto tokens = split(line);
     if (tokens.empty()) continue;
@@ -56,6 +83,8 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
       } else {
         normals.insert(normals.end(), p, p + 3);
       }
+    } else if (key == "vt") {
+      ++texcoords;
     } else if (key == "f") {
       if (tokens.size() < 4)
         fail(path, where() + "face has " + std::to_string(tokens.size() - 1) + " vertices, needs at least 3");
@@ -77,13 +106,26 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
         if (s1 != std::string_view::npos) {
           const auto rest = tok.substr(s1 + 1);
           const auto s2 = rest.find('/');
+          const auto ttext = rest.substr(0, s2);
+          if (!ttext.empty()) {
+            std::int64_t t = 0;
+            if (!parse_int(ttext, t) || t == 0) fail(path, where() + "malformed texture coordinate index in " + quote(tok));
+            const auto ti = t > 0 ? t - 1 : static_cast<std::int64_t>(texcoords) + t;
+            if (ti < 0 || ti >= static_cast<std::int64_t>(texcoords)) {
+              // Exporters write v/vt/vn triples without the vt or vn lines: the positions still stand.
+              if (dangling_normals + dangling_texcoords == 0) first_dangling_line = line_number;
+              ++dangling_texcoords;
+            }
+          }
           if (s2 != std::string_view::npos && s2 + 1 < rest.size()) {
             std::int64_t n = 0;
             if (!parse_int(rest.substr(s2 + 1), n) || n == 0) fail(path, where() + "malformed normal index in " + quote(tok));
             c.n = n > 0 ? n - 1 : nn + n;
-            if (c.n < 0 || c.n >= nn)
-              fail(path, where() + "normal index " + std::to_string(n) + " out of range (" + std::to_string(nn) +
-                             " normals defined so far)");
+            if (c.n < 0 || c.n >= nn) {
+              if (dangling_normals + dangling_texcoords == 0) first_dangling_line = line_number;
+              ++dangling_normals;
+              c.n = -1;
+            }
           }
         }
         corners.push_back(c);
@@ -116,6 +158,16 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
       current = it->second;
     }
     // vt, s, usemtl, mtllib, l, p and the rest carry nothing we keep.
+  }
+
+  if (dangling_normals + dangling_texcoords > 0) {
+    std::string what;
+    if (dangling_normals > 0) what = std::to_string(dangling_normals) + " face corners refer to normals (vn) never defined";
+    if (dangling_texcoords > 0)
+      what += (what.empty() ? "" : ", ") + std::to_string(dangling_texcoords) +
+              " face corners refer to texture coordinates (vt) never defined";
+    warn(options, path, "OBJ: " + what + " (first on line " + std::to_string(first_dangling_line) +
+                            "); positions read, those references ignored");
   }
 
   if (options.keep_normals && normals_consistent && !normals.empty()) {

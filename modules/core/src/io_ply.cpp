@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <optional>
 
 namespace grainshape::io_detail {
@@ -57,11 +58,45 @@ struct Element {
 
 enum class Storage { Ascii, LittleEndian, BigEndian };
 
-/// Reads one value of a given type from the body, in text or binary form.
+/// Reads one value of a given type from the body, in text or binary form. ASCII PLY holds one element
+/// entry per line: begin_entry() takes the next line, and end_entry() counts the values the line holds
+/// beyond the declared properties (MeshLab's VCG writes such trailing values).
 class BodyReader {
 public:
   BodyReader(const std::string& path, std::string_view body, Storage storage)
-      : path_(path), body_(body), storage_(storage), lexer_(body) {}
+      : path_(path), body_(body), storage_(storage), lines_(body) {}
+
+  void begin_entry(const Element& e, std::uint64_t entry) {
+    if (storage_ != Storage::Ascii) return;
+    std::string_view line;
+    do {
+      if (!lines_.next(line))
+        fail(path_, "truncated ASCII PLY: file ends inside element '" + e.name + "' entry " + std::to_string(entry) +
+                        " of " + std::to_string(e.count));
+      tokens_ = split(line);
+    } while (tokens_.empty());
+    used_ = 0;
+  }
+
+  void end_entry(const Element& e) {
+    if (storage_ != Storage::Ascii || used_ >= tokens_.size()) return;
+    Extra& x = extra_[e.name];
+    if (x.lines == 0) x.first_line = lines_.line_number();
+    ++x.lines;
+    x.values += tokens_.size() - used_;
+  }
+
+  /// One warning per element whose lines held values beyond its declared properties.
+  void report_extra(const ReadOptions* options, std::vector<std::string>* out) const {
+    for (const auto& [name, x] : extra_) {
+      const std::string what = "ASCII PLY: " + std::to_string(x.lines) + " '" + name + "' line" + (x.lines == 1 ? " holds " : "s hold ") +
+                               std::to_string(x.values) + " value" + (x.values == 1 ? "" : "s") +
+                               " beyond the properties the header declares (first on body line " +
+                               std::to_string(x.first_line) + "); ignored";
+      if (options != nullptr) warn(*options, path_, what);
+      if (out != nullptr) out->push_back(path_ + ": " + what);
+    }
+  }
 
   double real(Type t, const Element& e, std::uint64_t entry) {
     if (storage_ == Storage::Ascii) {
@@ -107,18 +142,24 @@ public:
       take(size_of(t), e, entry);
   }
 
-  /// Bytes (binary) or characters (ASCII) not yet consumed.
-  [[nodiscard]] std::size_t remaining() const { return body_.size() - (storage_ == Storage::Ascii ? lexer_.offset() : pos_); }
+  /// Bytes (binary) or values on the current line plus characters after it (ASCII) not yet consumed.
+  [[nodiscard]] std::size_t remaining() const {
+    if (storage_ == Storage::Ascii) return (tokens_.size() - used_) + (body_.size() - lines_.offset());
+    return body_.size() - pos_;
+  }
 
 private:
-  std::string where() const { return "ASCII PLY body line " + std::to_string(lexer_.line()) + ": "; }
+  struct Extra {
+    std::size_t lines = 0, values = 0, first_line = 0;
+  };
+
+  std::string where() const { return "ASCII PLY body line " + std::to_string(lines_.line_number()) + ": "; }
 
   std::string_view token(const Element& e, std::uint64_t entry) {
-    const auto tok = lexer_.next();
-    if (tok.empty())
-      fail(path_, "truncated ASCII PLY: file ends inside element '" + e.name + "' entry " + std::to_string(entry) +
-                      " of " + std::to_string(e.count));
-    return tok;
+    if (used_ >= tokens_.size())
+      fail(path_, where() + "element '" + e.name + "' entry " + std::to_string(entry) + " has " +
+                      std::to_string(tokens_.size()) + " values, fewer than its properties need (ASCII PLY holds one entry per line)");
+    return tokens_[used_++];
   }
 
   const char* take(std::size_t n, const Element& e, std::uint64_t entry) {
@@ -157,7 +198,10 @@ private:
   const std::string& path_;
   std::string_view body_;
   Storage storage_;
-  Lexer lexer_;
+  LineReader lines_;
+  std::vector<std::string_view> tokens_;
+  std::size_t used_ = 0;
+  std::map<std::string, Extra> extra_;
   std::size_t pos_ = 0;
 };
 
@@ -251,7 +295,8 @@ Header parse_header(const std::string& path, std::string_view data, bool check_c
 
 // Reads the body: vertices (normals when asked), then faces only when `faces` (else it stops after
 // the vertex element).
-RawMesh read_body(const std::string& path, const Header& header, bool keep_normals, bool faces) {
+RawMesh read_body(const std::string& path, const Header& header, bool keep_normals, bool faces,
+                  const ReadOptions* options, std::vector<std::string>* warnings) {
   const auto& elements = header.elements;
   BodyReader in(path, header.body, header.storage);
   RawMesh raw;
@@ -275,6 +320,7 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
       raw.V.resize(3 * e.count);
       if (normals) raw.N.resize(3 * e.count);
       for (std::uint64_t v = 0; v < e.count; ++v) {
+        in.begin_entry(e, v);
         for (std::size_t i = 0; i < e.props.size(); ++i) {
           const auto& p = e.props[i];
           if (p.list) {
@@ -298,6 +344,7 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
             else raw.N[3 * v + static_cast<std::size_t>(slot - 3)] = value;
           }
         }
+        in.end_entry(e);
       }
       if (!faces) break;
     } else if (e.name == "face") {
@@ -308,6 +355,7 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
       raw.F.reserve(e.count);
       std::vector<std::int64_t> corners;
       for (std::uint64_t f = 0; f < e.count; ++f) {
+        in.begin_entry(e, f);
         for (std::size_t i = 0; i < e.props.size(); ++i) {
           const auto& p = e.props[i];
           if (!p.list) {
@@ -326,9 +374,11 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
           for (auto& c : corners) c = in.integer(p.type, e, f);
           add_fan(raw, corners.data(), corners.size());
         }
+        in.end_entry(e);
       }
     } else {
-      for (std::uint64_t k = 0; k < e.count; ++k)
+      for (std::uint64_t k = 0; k < e.count; ++k) {
+        in.begin_entry(e, k);
         for (const auto& p : e.props) {
           if (!p.list) {
             in.skip(p.type, e, k);
@@ -339,8 +389,11 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
             fail(path, "PLY element '" + e.name + "' entry " + std::to_string(k) + " has a list of impossible length");
           for (std::int64_t j = 0; j < n; ++j) in.skip(p.type, e, k);
         }
+        in.end_entry(e);
+      }
     }
   }
+  in.report_extra(options, warnings);
   if (!saw_vertex) fail(path, faces ? "no triangles in file (PLY without a 'vertex' element)" : "PLY file has no 'vertex' element");
   return raw;
 }
@@ -355,7 +408,8 @@ std::uint64_t face_count(const Header& header) {
 } // namespace
 
 Mesh read_ply(const std::string& path, std::string_view data, const ReadOptions& options) {
-  return finalize(path, read_body(path, parse_header(path, data, true), options.keep_normals, true), options);
+  return finalize(path, read_body(path, parse_header(path, data, true), options.keep_normals, true, &options, nullptr),
+                  options);
 }
 
 } // namespace grainshape::io_detail
@@ -368,7 +422,7 @@ PlyVertices read_ply_vertices(const std::string& path) {
   const Header header = parse_header(path, data, true);
   PlyVertices out;
   out.faces = face_count(header);
-  const RawMesh raw = read_body(path, header, true, false);
+  const RawMesh raw = read_body(path, header, true, false, nullptr, &out.warnings);
   const std::size_t n = raw.V.size() / 3;
   if (n == 0) fail(path, "no points in the file (0 vertices)");
   for (std::size_t i = 0; i < raw.V.size(); ++i)

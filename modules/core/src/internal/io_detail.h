@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,8 +18,20 @@ namespace grainshape::io_detail {
 /// Throws IOError("<path>: <what>"): every I/O message starts with the file name as the caller gave it.
 [[noreturn]] void fail(const std::string& path, const std::string& what);
 
-/// The whole file; throws IOError when it is missing, a directory or unreadable (not when empty).
+/// Appends "<path>: <what>" to options.warnings when the caller asked for warnings.
+void warn(const ReadOptions& options, const std::string& path, const std::string& what);
+
+/// The whole file; throws IOError when it is missing, a symlink loop, a directory or unreadable (not
+/// when empty).
 std::string read_file(const std::string& path);
+
+/// Thrown by the glTF and 3MF readers for valid input outside the core geometry they read (Draco
+/// compression, sparse accessors, ...): the dispatcher then hands the file to assimp. Not an Error, so
+/// that it never escapes read_mesh.
+class NotCoreGeometry : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Writes `bytes` to `path`, throwing IOError when the file cannot be created or written completely.
 void write_file(const std::string& path, std::string_view bytes);
@@ -106,6 +119,14 @@ ParticleSet read_obj(const std::string& path, std::string_view data, const ReadO
 Mesh read_ply(const std::string& path, std::string_view data, const ReadOptions& options);
 Mesh read_off(const std::string& path, std::string_view data, const ReadOptions& options);
 ParticleSet read_assimp(const std::string& path, const ReadOptions& options);
+/// glTF 2.0, JSON (.gltf) or binary (.glb): one particle per node that holds a mesh (its primitives
+/// merged), node transforms applied. \throw NotCoreGeometry (see above), IOError.
+ParticleSet read_gltf(const std::string& path, std::string_view data, const ReadOptions& options);
+/// True when the content starts with the GLB magic "glTF".
+bool looks_like_glb(std::string_view data);
+/// 3MF: one particle per build item (components flattened), transforms applied.
+/// \throw NotCoreGeometry (see above), IOError.
+ParticleSet read_3mf(const std::string& path, std::string_view data, const ReadOptions& options);
 
 void write_stl(const std::string& path, const Mesh& mesh, bool binary);
 void write_obj(const std::string& path, const Mesh& mesh, bool normals);

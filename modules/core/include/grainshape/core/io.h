@@ -4,8 +4,11 @@
 ///
 /// STL (ASCII and binary), OBJ, PLY (ASCII and binary, float or double) and OFF are read and written by
 /// grainshape's own double-precision code: OBJ, PLY and OFF round-trip every double exactly (17
-/// significant digits, or binary double for PLY). Every other format assimp 5.2 knows (3MF, glTF/GLB,
-/// COLLADA, FBX, X3D, 3DS, ...) goes through assimp, which stores coordinates as 32-bit floats.
+/// significant digits, or binary double for PLY). glTF 2.0 (.gltf, .glb) and 3MF are read by our own
+/// double-precision readers for their core geometry (docs/core.md lists what is read, ignored and
+/// refused), with assimp as the fallback for what they do not cover (e.g. Draco-compressed glTF); they
+/// are written by assimp. Every other format assimp 5.2 knows (COLLADA, FBX, X3D, 3DS, ...) goes
+/// through assimp, which stores coordinates as 32-bit floats.
 /// Every reader welds coincident vertices so that STL and the assimp formats give a shared-vertex mesh.
 ///
 /// Errors: every problem is an IOError whose one-line message starts with the path as given, e.g.
@@ -39,12 +42,17 @@ struct ReadOptions {
   /// becomes an IOError instead of ending the caller (Debian's assimp 5.2 has such crashes). Turn off
   /// only where fork() is unsafe (e.g. while other threads hold locks).
   bool isolate_assimp = true;
+  /// When not null, the readers append one line per kind of input they read past (values beyond a PLY
+  /// line's declared properties, OBJ references to undefined normals or texture coordinates, glTF/3MF
+  /// parts that are not core geometry, a fallback to assimp), each starting with the path. Null: such
+  /// input is still skipped, silently.
+  std::vector<std::string>* warnings = nullptr;
 };
 
 /// Read a triangle mesh; polygons are fan-triangulated; the format comes from the extension
 /// (case-insensitive), and STL/PLY/OFF/OBJ are also recognised by content.
-/// \throw IOError naming the file and the problem (missing, empty, truncated, malformed, NaN/Inf
-///        coordinates, face index out of range, no triangles).
+/// \throw IOError naming the file and the problem (missing, a symlink loop, empty, truncated, malformed,
+///        NaN/Inf coordinates, face index out of range, no triangles).
 Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
 
 /// Every mesh of a file that holds several (assimp scenes with node transforms applied, OBJ o/g groups,
@@ -54,12 +62,15 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
 ParticleSet read_particles(const std::string& path, const ReadOptions& options = {});
 
 /// The vertices of a PLY file, with or without faces (a point cloud is a PLY with only a vertex
-/// element). Same parser as read_mesh's PLY reader: ASCII and binary of either byte order, any scalar
-/// type, extra properties skipped; no welding.
+/// element). Same parser as read_mesh's PLY reader: ASCII (one entry per line) and binary of either
+/// byte order, any scalar type, extra properties skipped; no welding.
 struct PlyVertices {
   Vertices V;              ///< x y z per vertex, in file order
   Vertices N;              ///< nx ny nz per vertex when the file has all three, else empty
   std::uint64_t faces = 0; ///< number of faces the header declares (they are not read)
+  /// One line per kind of input read past (ASCII PLY values beyond the declared properties), each
+  /// starting with the path.
+  std::vector<std::string> warnings;
 };
 /// \throw IOError naming the file and the problem (missing, truncated, malformed, no vertex element,
 ///        0 vertices, a non-finite coordinate).
