@@ -619,7 +619,12 @@ int run_convert(const ConvertOptions& options) {
     if (options.repair) {
       std::vector<Mesh> pieces;
       int changes = 0;
-      for (const Particle& p : read_particles(options.input)) {
+      std::vector<std::string> warnings;
+      ReadOptions read_options;
+      read_options.warnings = &warnings;
+      const ParticleSet particles = read_particles(options.input, read_options);
+      print_read_warnings(warnings);
+      for (const Particle& p : particles) {
         RepairResult r = repair(p.mesh);
         changes += static_cast<int>(r.report.log.size());
         for (Mesh& m : r.meshes) pieces.push_back(std::move(m));
@@ -629,9 +634,12 @@ int run_convert(const ConvertOptions& options) {
       note = ", " + std::to_string(pieces.size()) + " component" + (pieces.size() == 1 ? "" : "s") +
              " after repair (" + std::to_string(changes) + " repair steps)";
     } else {
+      std::vector<std::string> warnings;
       ReadOptions read_options;
       read_options.keep_normals = true;
+      read_options.warnings = &warnings;
       mesh = read_mesh(options.input, read_options);
+      print_read_warnings(warnings);
     }
   } catch (const std::exception& e) {
     report_error(with_source(options.input, e.what()));

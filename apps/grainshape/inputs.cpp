@@ -103,7 +103,15 @@ LoadedInput load_point_cloud(const std::string& path, const InputOptions& o) {
   imaging::ReconstructionOptions ro;
   ro.method = imaging::reconstruction_method_from_string(o.reconstruction);
   ro.neighbours = o.neighbours;
-  const imaging::PointCloud cloud = imaging::read_point_cloud(path);
+  imaging::PointCloudReadOptions read;
+  if (o.xyz_normals == "none") {
+    read.xyz_normals = imaging::XyzNormals::None;
+  } else if (o.xyz_normals != "auto") {
+    read.xyz_normals = imaging::XyzNormals::Columns;
+    read.normal_column = std::stoi(o.xyz_normals) - 1; // validated by add_input_options
+  }
+  const imaging::PointCloud cloud = imaging::read_point_cloud(path, read);
+  print_read_warnings(cloud.warnings);
   imaging::Reconstruction r = imaging::reconstruct_surface(cloud, ro);
   LoadedInput out;
   out.kind = InputKind::PointCloud;
@@ -143,7 +151,14 @@ LoadedInput load_input(const std::string& path, const InputOptions& options) {
     case InputKind::TetMesh: out = load_tet_mesh(path); break;
     case InputKind::PointCloud: out = load_point_cloud(path, options); break;
 #endif
-    default: out.particles = read_particles(path); break;
+    default: {
+      std::vector<std::string> warnings;
+      ReadOptions read;
+      read.warnings = &warnings;
+      out.particles = read_particles(path, read);
+      print_read_warnings(warnings);
+      break;
+    }
     }
   } catch (const Error&) {
     rethrow_with_path(path);
@@ -157,6 +172,10 @@ LoadedInput load_input(const std::string& path, const InputOptions& options) {
                 << (n == 1 ? " isolated vertex (in no face) ignored\n" : " isolated vertices (in no face) ignored\n");
   }
   return out;
+}
+
+void print_read_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "grainshape: warning: " << w << '\n';
 }
 
 std::int64_t drop_isolated_vertices(Mesh& mesh) {
@@ -238,6 +257,21 @@ void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_
       ->check(CLI::IsMember({"advancing_front", "hull"}));
   cmd->add_option("--neighbours", o.neighbours, "Point clouds: neighbours for normal estimation (default 18)")
       ->check(CLI::Range(3, 1000));
+  cmd->add_option("--xyz-normals", o.xyz_normals,
+                  "XYZ point clouds: auto (default: the columns a header comment names nx ny nz, else columns 4-6 of "
+                  "6-column files unless they hold integer colours), none, or the 1-based column of nx")
+      ->check(CLI::Validator(
+          [](const std::string& s) -> std::string {
+            if (s == "auto" || s == "none") return {};
+            std::size_t used = 0;
+            try {
+              const int c = std::stoi(s, &used);
+              if (used == s.size() && c >= 1 && c <= 1000) return {};
+            } catch (const std::exception&) {
+            }
+            return "expected auto, none or a column number 1..1000, got '" + s + "'";
+          },
+          "auto|none|COLUMN"));
 #else
   (void)cmd;
   (void)o;

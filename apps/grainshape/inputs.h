@@ -40,11 +40,17 @@ struct InputOptions {
   std::string surface = "smooth";    ///< images: smooth | thin_plate | staircase (imaging::SurfaceMethod)
   std::string reconstruction = "advancing_front"; ///< point clouds: advancing_front | hull
   int neighbours = 18;               ///< point clouds: k for normal estimation and orientation
+  /// XYZ point clouds: where the normals are: "auto" (a header comment's nx ny nz, else columns 4-6 of
+  /// 6-column files unless they hold colours), "none", or the 1-based column of nx (ny, nz follow).
+  std::string xyz_normals = "auto";
   /// Drop vertices in no face from every particle, with a warning line per particle: they are not part
   /// of the surface, yet they would enter its bounding box, hull and boxes (info/characterise keep them
   /// to report them and analyse the surface without them).
   bool drop_isolated_vertices = true;
 };
+
+/// Prints each reader warning as "grainshape: warning: <message>" on stderr (the message starts with the path).
+void print_read_warnings(const std::vector<std::string>& warnings);
 
 /// Removes the vertices no face refers to (and their normals); returns how many.
 std::int64_t drop_isolated_vertices(Mesh& mesh);
