@@ -4,9 +4,14 @@
 Deterministic (seeded), so re-running it reproduces the committed files byte for byte.
 Usage: /usr/bin/python3 scripts/make_bad_corpus.py
 """
+import json
 import pathlib
 import random
 import struct
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import make_reader_data as readers  # noqa: E402  (glTF, GLB and 3MF builders)
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "tests" / "data" / "bad"
 
@@ -113,6 +118,27 @@ def main():
     write("index_out_of_range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
     write("no_faces.obj", "# vertices only\nv 0 0 0\nv 1 0 0\nv 0 1 0\n")
     write("unknown_extension.xyzzy", "this is neither a mesh nor anything assimp knows\n")
+
+    # glTF / GLB / 3MF (our own readers).
+    doc, data = readers.cube_gltf(None, [{"mesh": 0}], [0])
+    good = readers.glb(doc, data)
+    write("truncated.glb", good[:len(good) // 2])  # the header's length is the whole file's
+    chunk = bytearray(good)
+    struct.pack_into("<I", chunk, 12, 1_000_000)  # JSON chunk length beyond the file
+    struct.pack_into("<I", chunk, 8, len(chunk))
+    write("chunk_beyond_file.glb", bytes(chunk))
+    doc, data = readers.cube_gltf(None, [{"mesh": 0}], [0], position_count=9)  # 9 positions, 8 stored
+    write("accessor_out_of_bounds.glb", readers.glb(doc, data))
+    doc, data = readers.cube_gltf(None, [{"mesh": 0}], [0])
+    data = data[:-4] + struct.pack("<I", 8)  # the last index names vertex 8 of 8
+    write("index_out_of_range.glb", readers.glb(doc, data))
+    doc, data = readers.cube_gltf("missing.bin", [{"mesh": 0}], [0])
+    write("missing_buffer.gltf", json.dumps(doc) + "\n")
+    no_vertices = readers.model('<object id="1" type="model"><mesh><triangles><triangle v1="0" v2="1" v3="2"/>'
+                                '</triangles></mesh></object>', '<item objectid="1"/>')
+    write("missing_vertices.3mf", readers.three_mf(no_vertices))
+    write("not_a_3mf.3mf", readers.zip_bytes([("readme.txt", "a zip archive, but no 3D model in it\n")]))
+    write("not_a_zip.3mf", "solid this is text, not a zip archive\n")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ set(cases
   version formats
   info_cube info_exact_density info_json_file info_open_mesh info_repair info_multi_particle
   missing_file bad_file bad_corpus_file batch usage_errors
-  convert_roundtrip convert_repair convert_errors
+  convert_roundtrip convert_repair convert_errors readers_convert readers_warnings
   characterise_cube characterise_methods characterise_csv characterise_open_mesh characterise_usage_errors
   characterise_obb_budget)
 if(TARGET grainshape::clump)

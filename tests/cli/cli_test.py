@@ -270,6 +270,53 @@ def test_convert_errors():
     one_error_line(run("convert", CUBE, bad_out, expect=2), bad_out)
 
 
+READERS = os.path.join(DATA, "readers")  # scripts/make_reader_data.py
+
+
+def test_readers_convert():
+    # Formats we read ourselves and write through assimp: the unit cube's corners are exact in float.
+    for ext in ("glb", "gltf", "3mf"):
+        out = os.path.join(WORK, "cube." + ext)
+        run("convert", CUBE, out, expect=0)
+        doc, _ = info_json(out)
+        check(len(doc["particles"]) == 1, f"{ext}: one particle")
+        check_unit_cube(doc["particles"][0])
+    # What real exporters write, converted to OBJ and read back.
+    for name in ("vcg_extra_values.ply", "continuation.obj", "dangling_normals.obj"):
+        out = os.path.join(WORK, name + ".obj")
+        run("convert", os.path.join(READERS, name), out, expect=0)
+        doc, _ = info_json(out)
+        check_unit_cube(doc["particles"][0])
+    out = os.path.join(WORK, "moved.ply")
+    run("convert", os.path.join(READERS, "unpadded_json.glb"), out, expect=0)
+    doc, _ = info_json(out)
+    q = doc["particles"][0]
+    close(q["volume"], 8.0, 1e-12, "unpadded GLB volume")
+    check(q["bbox"] == {"min": [10, 20, 30], "max": [12, 22, 32]}, f"bbox {q['bbox']}")
+    doc, _ = info_json(os.path.join(READERS, "materials_components.3mf"))
+    check([p["name"] for p in doc["particles"]] == ["cube", "pair"], f"3MF particles {doc['particles']}")
+    close(doc["particles"][1]["volume"], 16.0, 1e-12, "3MF component pair volume")
+
+
+def test_readers_warnings():
+    ply = os.path.join(READERS, "vcg_extra_values.ply")
+    doc, p = info_json(ply)
+    warnings = [line for line in stderr_lines(p) if line.startswith("grainshape: warning: ")]
+    check(len(warnings) == 2 and all(f"warning: {ply}: ASCII PLY: " in w for w in warnings),
+          f"two PLY warnings expected:\n{p.stderr}")
+    check_unit_cube(doc["particles"][0])
+    obj = os.path.join(READERS, "dangling_normals.obj")
+    p = run("convert", obj, os.path.join(WORK, "d.ply"), expect=0)
+    check(f"warning: {obj}: OBJ: 36 face corners refer to normals (vn) never defined" in p.stderr, p.stderr)
+    # A symlink loop is named as such.
+    a, b = os.path.join(WORK, "a.stl"), os.path.join(WORK, "b.stl")
+    os.symlink(b, a)
+    os.symlink(a, b)
+    doc, p = info_json(a, expect=2)
+    line = one_error_line(p, a)
+    check("symlink loop" in line, f"symlink loop not named: {line}")
+
+
 # ------------------------------------------------------------------------------------- characterise
 
 # The keys characterise adds after "convexity", in document order (docs/cli.md).

@@ -52,6 +52,14 @@ TEST_CASE("bad input files are rejected with a one-line message naming file and 
       // the crash into an IOError (under AddressSanitizer the child reports and exits instead).
       {"assimp_crash.x3d", "assimp"},
       {"assimp_double_free.x3d", "assimp"},
+      {"truncated.glb", "truncated GLB: header says 804 bytes, file holds 402"},
+      {"chunk_beyond_file.glb", "GLB chunk 0 length 1000000 runs past the end of the file"},
+      {"accessor_out_of_bounds.glb", "accessors[0]: 9 elements of 12 bytes (stride 12) from byte 0 run past the end of bufferViews[0]"},
+      {"index_out_of_range.glb", "index 8 at position 35 is out of range (8 vertices)"},
+      {"missing_buffer.gltf", "buffers[0]: "},
+      {"missing_vertices.3mf", "3MF object 1: mesh has triangles but no <vertices>"},
+      {"not_a_3mf.3mf", "not a 3MF file: the zip archive has no 3D model part"},
+      {"not_a_zip.3mf", "not a 3MF file: not a zip archive"},
       {"does_not_exist.stl", "file not found"},
       {"", "is a directory"},
   };

@@ -378,7 +378,14 @@ TEST_CASE("supported_formats lists ours and assimp's, sorted and unique", "[io]"
   }
   CHECK(by_ext["stl"].backend == "grainshape");
   CHECK_FALSE(by_ext["stl"].double_precision);
-  for (const char* ext : {"3mf", "glb", "gltf", "dae", "fbx", "x3d", "3ds"}) {
+  for (const char* ext : {"3mf", "glb", "gltf"}) { // our readers, assimp's writers (32-bit floats)
+    INFO(ext);
+    CHECK(by_ext[ext].backend == "grainshape/assimp");
+    CHECK(by_ext[ext].readable);
+    CHECK(by_ext[ext].writable);
+    CHECK_FALSE(by_ext[ext].double_precision);
+  }
+  for (const char* ext : {"dae", "fbx", "x3d", "3ds"}) {
     INFO(ext);
     CHECK(by_ext[ext].backend == "assimp");
     CHECK(by_ext[ext].readable);

@@ -180,6 +180,50 @@ TEST_CASE("XYZ and PLY point clouds read back exactly", "[imaging][pointcloud][i
   CHECK_FALSE(is_point_cloud_path(mesh));
 }
 
+TEST_CASE("XYZ with extra columns (CloudCompare colours, scalar fields): x y z read, the rest ignored with a warning",
+          "[imaging][pointcloud][io]") {
+  const std::string dir = std::string(GRAINSHAPE_TEST_DATA_DIR) + "/readers/"; // scripts/make_reader_data.py
+  // Point i is (0.25 i, 0.5 (i mod 3), 1 + 0.125 (i mod 5)): exact in binary.
+  const auto check_points = [](const PointCloud& c) {
+    REQUIRE(c.points.rows() == 12);
+    for (Eigen::Index i = 0; i < 12; ++i) {
+      CHECK(c.points(i, 0) == 0.25 * static_cast<double>(i));
+      CHECK(c.points(i, 1) == 0.5 * static_cast<double>(i % 3));
+      CHECK(c.points(i, 2) == 1.0 + 0.125 * static_cast<double>(i % 5));
+    }
+  };
+  const PointCloud rgba = read_point_cloud(dir + "cloudcompare_rgba.xyz");
+  check_points(rgba);
+  CHECK_FALSE(rgba.has_normals());
+  REQUIRE(rgba.warnings.size() == 1);
+  CHECK_THAT(rgba.warnings[0], StartsWith(dir + "cloudcompare_rgba.xyz: 12 points with 7 values each: columns 4, 5, 6, 7"));
+  // Six columns of integers above 1 are colours, not normals...
+  const PointCloud rgb = read_point_cloud(dir + "cloudcompare_rgb.xyz");
+  check_points(rgb);
+  CHECK_FALSE(rgb.has_normals());
+  CHECK_THAT(rgb.warnings.at(0), Contains("columns 4, 5, 6 (colours, scalar fields) ignored"));
+  // ... unless the caller says they are normals.
+  PointCloudReadOptions columns;
+  columns.xyz_normals = XyzNormals::Columns;
+  columns.normal_column = 3;
+  const PointCloud forced = read_point_cloud(dir + "cloudcompare_rgb.xyz", columns);
+  REQUIRE(forced.has_normals());
+  CHECK(forced.normals(4, 1) == 40.0);
+  CHECK(forced.warnings.empty());
+  columns.normal_column = 4;
+  CHECK_THAT(error_of([&] { read_point_cloud(dir + "cloudcompare_rgb.xyz", columns); }), Contains("columns 5-7"));
+  // A header comment naming the columns places the normals (after the colours) and the scalar field.
+  const PointCloud header = read_point_cloud(dir + "cloudcompare_header.xyz");
+  check_points(header);
+  REQUIRE(header.has_normals());
+  CHECK(header.normals.col(2).minCoeff() == 1.0);
+  CHECK(header.normals.col(0).cwiseAbs().maxCoeff() == 0.0);
+  CHECK_THAT(header.warnings.at(0), Contains("columns 4, 5, 6, 10 (colours, scalar fields) ignored; only x y z and the normals"));
+  PointCloudReadOptions none;
+  none.xyz_normals = XyzNormals::None;
+  CHECK_FALSE(read_point_cloud(dir + "cloudcompare_header.xyz", none).has_normals());
+}
+
 TEST_CASE("malformed point clouds: IOError naming the file and the line", "[imaging][pointcloud][io]") {
   const std::string p1 = write_text("bad1.xyz", "# scan\n0 0 0\n1 0 0\n1 2\n");
   CHECK_THAT(error_of([&] { read_point_cloud(p1); }), StartsWith(p1 + ": line 4: expected 'x y z' or 'x y z nx ny nz', got 2"));
