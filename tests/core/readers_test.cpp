@@ -115,7 +115,7 @@ TEST_CASE("OBJ: references to normals and texture coordinates never defined are 
   CHECK_FALSE(grainshape::read_mesh(path, normals).has_normals());
 }
 
-TEST_CASE("GLB whose JSON chunk is not padded to 4 bytes reads; translation and scale applied", "[io][readers]") {
+TEST_CASE("GLB whose JSON chunk is not padded to 4 bytes reads, translation and scale applied", "[io][readers]") {
   const std::string path = data("unpadded_json.glb");
   const Read r = read(path);
   REQUIRE(r.particles.size() == 1);
@@ -145,7 +145,7 @@ TEST_CASE("glTF: data-URI buffer, matrix parent and TRS child, interleaved strid
   CHECK(grainshape::read_mesh(path).num_faces() == 24);
 }
 
-TEST_CASE("glTF: external .bin buffer (percent-encoded name); a mirroring scale keeps the faces outward", "[io][readers]") {
+TEST_CASE("glTF: external .bin buffer (percent-encoded name), a mirroring scale keeps the faces outward", "[io][readers]") {
   const Read r = read(data("external_buffer.gltf"));
   REQUIRE(r.particles.size() == 1);
   check_box(r.particles[0].mesh, {-1, 0, 0}, {1, 1, 1});
