@@ -88,7 +88,7 @@ private:
   /// support and the thin-plate band.
   void place(Mesh& m, const SmoothSurfaceOptions& surface) {
     const std::int64_t margin =
-        surface.method == SurfaceMethod::ThinPlate ? std::max(1, surface.band) + 2 : 1;
+        surface.method == SurfaceMethod::ThinPlate ? std::max(1, surface.band) + 2 : 2;
     internal::BinaryGrid grid;
     I3 g0;
     for (int a = 0; a < 3; ++a) {
@@ -133,7 +133,7 @@ private:
     // linear interpolants of their +-1 indicators, whose sum is <= 0, so the two solids never overlap.
     const Eigen::Vector3d sigma = resolved.blur_sigma * (image_.voxel_size.minCoeff() * image_.voxel_size.cwiseInverse());
     const std::vector<double> b = internal::blurred_indicator(grid, sigma);
-    std::vector<double> bin(nv), bout(nv);
+    std::vector<double> bin(nv), bout(nv), bbefore(nv), bafter(nv);
     std::vector<std::uint8_t> fixed(nv, 0);
     auto near_other = [&](const I3& p) {
       for (int dz = -1; dz <= 1; ++dz)
@@ -145,24 +145,86 @@ private:
     for (std::size_t i = 0; i < nv; ++i) {
       bin[i] = b[cell(edge_in_[i])];
       bout[i] = b[cell(edge_out_[i])];
+      I3 before, after;
+      for (int a = 0; a < 3; ++a) {
+        before[a] = 2 * edge_in_[i][a] - edge_out_[i][a];
+        after[a] = 2 * edge_out_[i][a] - edge_in_[i][a];
+      }
+      bbefore[i] = b[cell(before)];
+      bafter[i] = b[cell(after)];
       fixed[i] = grid.inside[cell(edge_out_[i])] == 2 || near_other(edge_in_[i]);
     }
+    // The crossing of level c along the edge: the Catmull-Rom cubic through the blurred values at the
+    // lattice points before, at, and after the edge's ends (fourth-order accurate where linear
+    // interpolation is second-order, and the lattice-locked ripple of linear interpolation across the
+    // blurred step is what curvature estimators see), by Newton from the linear crossing; the linear
+    // crossing where the cubic is not monotone on the edge.
     const double eps = 0.02;
+    struct Cubic {
+      double f1 = 0, a1 = 0, a2 = 0, a3 = 0, slope = 0; // value at the inside end, coefficients, linear slope
+      bool monotone = false;
+    };
+    std::vector<Cubic> cubic(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const double f0 = bbefore[i], f1 = bin[i], f2 = bout[i], f3 = bafter[i];
+      Cubic& q = cubic[i];
+      q.f1 = f1;
+      q.slope = f1 - f2;
+      q.a1 = 0.5 * (f2 - f0);
+      q.a2 = 0.5 * (2 * f0 - 5 * f1 + 4 * f2 - f3);
+      q.a3 = 0.5 * (-f0 + 3 * f1 - 3 * f2 + f3);
+      // Decreasing on [0, 1]: the derivative a1 + 2 a2 t + 3 a3 t^2 < 0 at both ends and at its extremum.
+      q.monotone = q.a1 < 0 && q.a1 + 2 * q.a2 + 3 * q.a3 < 0;
+      if (q.monotone && q.a3 != 0) {
+        const double te = -q.a2 / (3 * q.a3);
+        if (te > 0 && te < 1) q.monotone = q.a1 + 2 * q.a2 * te + 3 * q.a3 * te * te < 0;
+      }
+    }
+    auto crossing = [&](const Cubic& q, double c) {
+      const double tl = (q.f1 - c) / q.slope;
+      if (!q.monotone) return tl;
+      double t = std::clamp(tl, 0.0, 1.0);
+      for (int it = 0; it < 4; ++it) {
+        const double v = q.f1 + t * (q.a1 + t * (q.a2 + t * q.a3)) - c, dv = q.a1 + t * (2 * q.a2 + 3 * q.a3 * t);
+        t = std::clamp(t - v / dv, 0.0, 1.0);
+      }
+      return t;
+    };
     auto place_at = [&](double c) {
       for (std::size_t i = 0; i < nv; ++i) {
         double t = 0.5;
-        if (!fixed[i] && bin[i] > bout[i]) t = std::clamp((bin[i] - c) / (bin[i] - bout[i]), eps, 1 - eps);
+        if (!fixed[i] && cubic[i].slope > 0) t = std::clamp(crossing(cubic[i], c), eps, 1 - eps);
         position(i, t);
       }
       return signed_volume(m);
     };
+    // The level by regula falsi with the Illinois modification on V(c) - target over [0, 1] (V falls as c
+    // rises), to 1e-13 of the target volume or a bracket of 1e-12.
     const double target = own * image_.voxel_size.prod();
-    double lo = 0, hi = 1;
-    for (int it = 0; it < 32; ++it) {
-      const double c = 0.5 * (lo + hi);
-      (place_at(c) > target ? lo : hi) = c;
+    double ca = 0, cb = 1, ga = place_at(ca) - target, gb = place_at(cb) - target;
+    double c = 0.5;
+    if (ga <= 0) c = ca;      // even the outermost placement is not larger than the voxels: keep it
+    else if (gb >= 0) c = cb; // even the innermost is not smaller
+    else {
+      int side = 0;
+      for (int it = 0; it < 60 && cb - ca > 1e-12; ++it) {
+        c = (ca * gb - cb * ga) / (gb - ga);
+        const double g = place_at(c) - target;
+        if (std::abs(g) <= 1e-13 * target) break;
+        if (g > 0) {
+          ca = c;
+          ga = g;
+          if (side == 1) gb *= 0.5;
+          side = 1;
+        } else {
+          cb = c;
+          gb = g;
+          if (side == -1) ga *= 0.5;
+          side = -1;
+        }
+      }
     }
-    place_at(0.5 * (lo + hi));
+    place_at(c);
   }
 
   void cube(const I3& c) {
