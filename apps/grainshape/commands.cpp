@@ -3,10 +3,12 @@
 #include "inputs.h"
 #include "json_report.h"
 
+#include "grainshape/core/combine.h"
 #include "grainshape/core/checks.h"
 #include "grainshape/core/convex_hull.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
+#include "grainshape/core/remove_unreferenced.h"
 #include "grainshape/core/repair.h"
 #include "grainshape/form/characterise.h"
 #ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
@@ -161,7 +163,7 @@ private:
       Mesh surface_only;
       if (check.isolated_vertices > 0) {
         surface_only = p.mesh;
-        drop_isolated_vertices(surface_only);
+        remove_unreferenced(surface_only);
       }
       const Mesh& solid = check.isolated_vertices > 0 ? surface_only : p.mesh;
       std::optional<MassProperties> mp;
@@ -371,29 +373,6 @@ private:
 };
 
 
-/// All meshes as one: vertices stacked, face indices offset; normals kept only if every mesh has them.
-Mesh concatenate(const std::vector<Mesh>& meshes) {
-  Eigen::Index nv = 0, nf = 0;
-  bool normals = !meshes.empty();
-  for (const Mesh& m : meshes) {
-    nv += m.num_vertices();
-    nf += m.num_faces();
-    normals = normals && m.has_normals();
-  }
-  Mesh out;
-  out.V.resize(nv, 3);
-  out.F.resize(nf, 3);
-  if (normals) out.N.resize(nv, 3);
-  Eigen::Index v0 = 0, f0 = 0;
-  for (const Mesh& m : meshes) {
-    out.V.middleRows(v0, m.num_vertices()) = m.V;
-    if (normals) out.N.middleRows(v0, m.num_vertices()) = m.N;
-    out.F.middleRows(f0, m.num_faces()) = m.F.array() + static_cast<int>(v0);
-    v0 += m.num_vertices();
-    f0 += m.num_faces();
-  }
-  return out;
-}
 
 /// stdout when path is empty. False (and the error reported) when it could not be written.
 bool write_json(const Json& doc, const std::string& path) {
@@ -630,7 +609,7 @@ int run_convert(const ConvertOptions& options) {
         for (Mesh& m : r.meshes) pieces.push_back(std::move(m));
       }
       if (pieces.empty()) throw TopologyError("repair left no component to write");
-      mesh = concatenate(pieces);
+      mesh = combine(pieces);
       note = ", " + std::to_string(pieces.size()) + " component" + (pieces.size() == 1 ? "" : "s") +
              " after repair (" + std::to_string(changes) + " repair steps)";
     } else {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file inputs.h
-/// One loader for every command that reads particles: a path becomes a ParticleSet plus, per particle,
-/// a small JSON object describing where it came from. What a path is follows from its extension (and,
+/// One loader for every command that reads particles: imaging::load_particles (load_particles.h, the
+/// library's loader) plus, per particle, its provenance as a small JSON object for the reports. What a path is follows from its extension (and,
 /// for .ply, its header):
 ///
 /// | input | extensions | particles | info key |
@@ -51,9 +51,6 @@ struct InputOptions {
 
 /// Prints each reader warning as "grainshape: warning: <message>" on stderr (the message starts with the path).
 void print_read_warnings(const std::vector<std::string>& warnings);
-
-/// Removes the vertices no face refers to (and their normals); returns how many.
-std::int64_t drop_isolated_vertices(Mesh& mesh);
 
 enum class InputKind { Mesh, Image, TetMesh, PointCloud };
 

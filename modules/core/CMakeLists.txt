@@ -16,6 +16,8 @@ find_library(GRAINSHAPE_GMP_LIBRARY gmp REQUIRED)
 grainshape_add_module(NAME core
   SOURCES
     src/io.cpp
+    src/remove_unreferenced.cpp
+    src/combine.cpp
     src/io_stl.cpp
     src/io_obj.cpp
     src/io_ply.cpp

@@ -16,6 +16,7 @@ grainshape_add_module(NAME imaging
     src/label_surfaces.cpp
     src/label_surfaces_streamed.cpp
     src/smooth_indicator.cpp
+    src/load_particles.cpp
     src/tet_mesh.cpp
     src/tet_mesh_io.cpp
     src/tet_mesh_gmsh.cpp

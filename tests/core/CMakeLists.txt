@@ -1,6 +1,7 @@
 grainshape_add_test_suite(grainshape_core_tests
   SOURCES
     io_test.cpp
+    mesh_utilities_test.cpp
     readers_test.cpp
     bad_input_test.cpp
     primitives_test.cpp

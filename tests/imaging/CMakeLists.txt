@@ -4,6 +4,7 @@ grainshape_add_test_suite(grainshape_imaging_tests
   SOURCES
     label_surfaces_test.cpp
     smooth_surfaces_test.cpp
+    load_particles_test.cpp
     image_io_test.cpp
     tiff_test.cpp
     tet_mesh_test.cpp
