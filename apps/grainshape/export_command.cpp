@@ -9,20 +9,7 @@
 #include "grainshape/clump/clump.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
-#include "grainshape/core/transforms.h"
-#include "grainshape/export/abaqus.h"
-#include "grainshape/export/blazedem.h"
-#include "grainshape/export/edem.h"
-#include "grainshape/export/export_options.h"
-#include "grainshape/export/lammps.h"
-#include "grainshape/export/liggghts.h"
-#include "grainshape/export/lmgc90.h"
-#include "grainshape/export/mercurydpm.h"
-#include "grainshape/export/pfc.h"
-#include "grainshape/export/tetrahedral_mesh.h"
-#include "grainshape/export/threedec.h"
-#include "grainshape/export/vtk.h"
-#include "grainshape/export/yade.h"
+#include "grainshape/export/targets.h"
 
 #include <nlohmann/json.hpp>
 
@@ -48,40 +35,6 @@ Json mat(const Eigen::Matrix3d& m) {
   Json rows = Json::array();
   for (int i = 0; i < 3; ++i) rows.push_back(vec(m.row(i).transpose()));
   return rows;
-}
-
-enum class Kind { Clump, Mesh, Both };
-
-struct Target {
-  const char* name;
-  Kind kind;
-  const char* suffix; ///< default --out: <stem of first FILE><suffix>
-};
-
-const std::vector<Target>& targets() {
-  static const std::vector<Target> t = {
-      {"yade-clumps", Kind::Clump, "_yade_clumps.txt"},
-      {"yade-polyhedra", Kind::Mesh, "_yade_polyhedra.txt"},
-      {"yade-potential-block", Kind::Mesh, "_yade_potential_block.py"},
-      {"yade-potential-particle", Kind::Mesh, "_yade_potential_particle.py"},
-      {"lammps", Kind::Clump, ".mol"},
-      {"liggghts", Kind::Clump, "_liggghts.txt"},
-      {"pfc", Kind::Clump, ".p3dat"},
-      {"edem", Kind::Clump, "_edem.csv"},
-      {"mercurydpm", Kind::Clump, "_mercurydpm"},
-      {"lmgc90", Kind::Mesh, "_lmgc90.py"},
-      {"blazedem", Kind::Mesh, ".POBJ"},
-      {"3dec", Kind::Mesh, ".3ddat"},
-      {"abaqus", Kind::Mesh, ".inp"},
-      {"vtk", Kind::Both, ".vtk"},
-  };
-  return t;
-}
-
-const Target* find_target(const std::string& name) {
-  for (const Target& t : targets())
-    if (name == t.name) return &t;
-  return nullptr;
 }
 
 /// One particle or clump of the batch, with where it came from.
@@ -138,46 +91,9 @@ void report_error(const std::string& source, const std::string& message, Json& e
   errors.push_back(Json{{"source", source}, {"message", text}});
 }
 
-/// `<stem>_<k><ext>` (k from 1), as the export module names the files of several items.
-std::string numbered(const std::string& path, std::size_t k) {
-  const fs::path p(path);
-  return (p.parent_path() / (p.stem().string() + "_" + std::to_string(k) + p.extension().string())).string();
-}
-
-/// Abaqus: one .inp per particle (Mesh_3 in the principal frame unless original_pose).
-ExportReport write_abaqus(const ParticleSet& ps, const std::string& path, const ExportOptions& eo,
-                          const ExportCommandOptions& o) {
-  ExportReport all;
-  AbaqusOptions ao;
-  ao.element = o.element == "c3d10" ? AbaqusElement::C3D10 : AbaqusElement::C3D4;
-  ao.young_modulus = o.young_modulus;
-  ao.poisson_ratio = o.poisson_ratio;
-  const double scale = length_scale(eo);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    PrincipalPose pp;
-    const Mesh surface = eo.original_pose ? ps[i].mesh : to_principal_axes(ps[i].mesh, &pp);
-    TetrahedralMeshOptions to;
-    to.element_size = o.element_size;
-    const TetrahedralMesh tets = tetrahedralise(surface, to);
-    ExportOptions one = eo;
-    if (ps.size() > 1) one.name = eo.name + "_" + std::to_string(i + 1);
-    ExportReport r = write_abaqus_inp(tets, ps.size() > 1 ? numbered(path, i + 1) : path, one, ao);
-    for (ExportedParticle& p : r.particles) {
-      if (!eo.original_pose) {
-        p.pose.rotation = pp.rotation.transpose();
-        p.pose.translation = pp.translation * scale;
-      }
-      all.particles.push_back(p);
-    }
-    all.files.insert(all.files.end(), r.files.begin(), r.files.end());
-    all.warnings.insert(all.warnings.end(), r.warnings.begin(), r.warnings.end());
-  }
-  return all;
-}
-
-/// Write items (all of one kind) with the target's writer.
-ExportReport write_items(const std::string& target, const std::vector<const Item*>& items, const std::string& path,
-                         const ExportOptions& eo, const ExportCommandOptions& o) {
+/// Write items (all of one kind) with the target's writer (targets.h).
+ExportReport write_items(const ExportTarget& target, const std::vector<const Item*>& items, const std::string& path,
+                         const ExportOptions& eo, const ExportTargetOptions& to) {
   ParticleSet ps;
   ClumpSet cs;
   for (const Item* it : items) {
@@ -186,21 +102,7 @@ ExportReport write_items(const std::string& target, const std::vector<const Item
     else
       ps.push_back(it->particle);
   }
-  if (target == "yade-clumps") return write_yade_text_clumps(cs, path, eo);
-  if (target == "yade-polyhedra") return write_yade_polyhedra(ps, path, eo);
-  if (target == "yade-potential-block") return write_yade_potential_blocks(ps, path, eo);
-  if (target == "yade-potential-particle") return write_yade_potential_particles(ps, path, eo);
-  if (target == "lammps") return write_lammps_molecules(cs, path, eo);
-  if (target == "liggghts") return write_liggghts_multisphere(cs, path, eo);
-  if (target == "pfc") return write_pfc_clump_templates(cs, path, eo);
-  if (target == "edem") return write_edem_csv(cs, path, eo);
-  if (target == "mercurydpm") return write_mercurydpm_clumps(cs, path, eo);
-  if (target == "lmgc90") return write_lmgc90_script(ps, path, eo);
-  if (target == "blazedem") return write_blazedem_pobj(ps, path, eo);
-  if (target == "3dec") return write_3dec_blocks(ps, path, eo);
-  if (target == "abaqus") return write_abaqus(ps, path, eo, o);
-  if (target == "vtk") return cs.empty() ? write_vtk_polydata(ps, path, eo) : write_vtk_clumps(cs, path, eo);
-  throw InvalidInputError("unknown target " + target);
+  return write_export(target.name, ps, cs, path, eo, to);
 }
 
 void add_common_options(CLI::App* c, ExportCommandOptions& o) {
@@ -224,22 +126,9 @@ void add_common_options(CLI::App* c, ExportCommandOptions& o) {
       ->check(finite_range(-1, 0.5, true, true));
 }
 
-std::string target_list() {
-  std::string s;
-  for (const Target& t : targets()) s += (s.empty() ? "" : ", ") + std::string(t.name);
-  return s;
-}
+std::string target_list() { return export_target_names(); }
 
 } // namespace
-
-const std::vector<std::string>& export_targets() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const Target& t : targets()) n.emplace_back(t.name);
-    return n;
-  }();
-  return names;
-}
 
 CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& o) {
   CLI::App* c = app.add_subcommand(
@@ -261,7 +150,7 @@ void add_convert_export_options(CLI::App* convert, ExportCommandOptions& o) {
 
 int run_export(const ExportCommandOptions& o) {
   // Usage checks first: nothing is read before the command line is known to be complete.
-  const Target* target = find_target(o.target);
+  const ExportTarget* target = find_export_target(o.target);
   if (target == nullptr) {
     std::cerr << "grainshape: --to must be one of " << target_list() << ", got '" << o.target << "'\n";
     return exit_usage;
@@ -304,6 +193,11 @@ int run_export(const ExportCommandOptions& o) {
   eo.density = o.density;
   eo.original_pose = o.original_pose;
   eo.name = o.name;
+  ExportTargetOptions to;
+  to.abaqus.element = o.element == "c3d10" ? AbaqusElement::C3D10 : AbaqusElement::C3D4;
+  to.abaqus.young_modulus = o.young_modulus;
+  to.abaqus.poisson_ratio = o.poisson_ratio;
+  to.tetrahedra.element_size = o.element_size;
   try {
     validate_export_options(eo);
   } catch (const std::exception& e) {
@@ -319,8 +213,8 @@ int run_export(const ExportCommandOptions& o) {
     try {
       const bool as_clump = clump_extension(file) || (fs::is_regular_file(file) && looks_like_clump_csv(file));
       if (as_clump) {
-        if (target->kind == Kind::Mesh)
-          throw InvalidInputError(std::string("--to ") + target->name +
+        if (!target->takes_clumps)
+          throw InvalidInputError("--to " + target->name +
                                   " takes surface meshes, not clump files (x,y,z,r spheres)");
         Item it;
         it.source = file;
@@ -328,8 +222,8 @@ int run_export(const ExportCommandOptions& o) {
         it.clump = read_clump_csv(file);
         items.push_back(std::move(it));
       } else {
-        if (target->kind == Kind::Clump)
-          throw InvalidInputError(std::string("--to ") + target->name +
+        if (!target->takes_meshes)
+          throw InvalidInputError("--to " + target->name +
                                   " takes clump files (x,y,z,r CSV), not meshes: make one with `grainshape clump " +
                                   file + " --out CLUMP.csv`");
         ParticleSet ps = load_input(file, o.input).particles; // meshes, images, tet meshes, point clouds
@@ -357,10 +251,7 @@ int run_export(const ExportCommandOptions& o) {
     for (const Item& it : items) (it.is_clump ? clumps : meshes).push_back(&it);
     if (!meshes.empty()) groups.emplace_back(out, meshes);
     if (!clumps.empty()) {
-      const fs::path p(out);
-      groups.emplace_back(meshes.empty() ? out
-                                         : (p.parent_path() / (p.stem().string() + "_clumps" + p.extension().string())).string(),
-                          clumps);
+      groups.emplace_back(meshes.empty() ? out : export_clumps_path(out), clumps);
     }
   }
 
@@ -371,7 +262,7 @@ int run_export(const ExportCommandOptions& o) {
     ExportReport report;
     std::vector<const Item*> kept = group;
     try {
-      report = write_items(target->name, kept, path, eo, o);
+      report = write_items(*target, kept, path, eo, to);
     } catch (const std::exception& batch_error) {
       // Find the particles the writer refuses by writing each alone into a scratch directory, report
       // those and write the others.
@@ -381,7 +272,7 @@ int run_export(const ExportCommandOptions& o) {
       std::vector<const Item*> good;
       for (const Item* it : group) {
         try {
-          write_items(target->name, {it}, (scratch / fs::path(path).filename()).string(), eo, o);
+          write_items(*target, {it}, (scratch / fs::path(path).filename()).string(), eo, to);
           good.push_back(it);
         } catch (const std::exception& e) {
           report_error(it->source, (it->name.empty() ? "" : it->name + ": ") + e.what(), errors);
@@ -397,7 +288,7 @@ int run_export(const ExportCommandOptions& o) {
       }
       if (kept.empty()) continue;
       try {
-        report = write_items(target->name, kept, path, eo, o);
+        report = write_items(*target, kept, path, eo, to);
       } catch (const std::exception& e) {
         report_error(path, e.what(), errors);
         failed = true;
@@ -408,7 +299,7 @@ int run_export(const ExportCommandOptions& o) {
       const ExportedParticle& p = report.particles[i];
       const Item& it = *kept[i];
       std::fprintf(stderr, "%s%s%s: %s %s, volume %.6g %s^3, mass %.6g, principal moments %.6g %.6g %.6g\n",
-                   it.source.c_str(), it.name.empty() ? "" : " ", it.name.c_str(), target->name, p.name.c_str(),
+                   it.source.c_str(), it.name.empty() ? "" : " ", it.name.c_str(), target->name.c_str(), p.name.c_str(),
                    p.volume, unit_symbol(eo.output_unit).c_str(), p.mass, p.principal_moments(0),
                    p.principal_moments(1), p.principal_moments(2));
       particles.push_back(Json{{"source", it.source},

@@ -16,7 +16,7 @@ namespace grainshape::cli {
 
 struct ExportCommandOptions {
   std::vector<std::string> files;
-  std::string target;                                      ///< --to (see export_targets())
+  std::string target;                                      ///< --to: a name of grainshape::export_targets() (targets.h)
   double density = std::numeric_limits<double>::quiet_NaN(); ///< --density (required: NaN = missing)
   std::string units;                                       ///< --units of the input (required)
   std::string out_units = "m";                             ///< --out-units of the written file
@@ -30,9 +30,6 @@ struct ExportCommandOptions {
   double poisson_ratio = std::numeric_limits<double>::quiet_NaN();
   InputOptions input; ///< images, tetrahedral meshes, point clouds (inputs.h); convert: ConvertOptions::inputs
 };
-
-/// The target names of --to, in the documented order.
-const std::vector<std::string>& export_targets();
 
 /// Registers `export` on `app`; returns it (test ->parsed() after parsing).
 CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& options);

@@ -16,6 +16,7 @@ grainshape_add_module(NAME export
     src/blazedem.cpp
     src/threedec.cpp
     src/abaqus.cpp
+    src/targets.cpp
     src/tetrahedral_mesh.cpp
     src/tetrahedralise_mesh3.cpp
     src/internal/prepare.cpp

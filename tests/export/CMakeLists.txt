@@ -7,6 +7,7 @@ grainshape_add_test_suite(grainshape_export_tests
     clump_formats_test.cpp
     polyhedral_formats_test.cpp
     abaqus_test.cpp
+    targets_test.cpp
     far_from_origin_test.cpp
   LIBS grainshape::export)
 # The engine tests (label "engines"): the same files loaded into YADE, LAMMPS, LIGGGHTS, CalculiX and VTK.
