@@ -3,11 +3,7 @@
 #include "commands.h"
 
 #include "grainshape/core/exceptions.h"
-#include "grainshape/roughness/areal_parameters.h"
-#include "grainshape/roughness/form_removal.h"
-#include "grainshape/roughness/gaussian_filter.h"
-#include "grainshape/roughness/profile_parameters.h"
-#include "grainshape/roughness/robust_gaussian_filter.h"
+#include "grainshape/roughness/roughness_chain.h"
 #include "grainshape/roughness/surface_io.h"
 
 #include <nlohmann/json.hpp>
@@ -51,44 +47,31 @@ std::optional<Form> parse_form(const std::string& s) {
 
 std::string edge_name(bool periodic) { return periodic ? "periodic" : "renormalise"; }
 
-rh::FilterEdge edge_of(const RoughnessCommandOptions& o) { return o.periodic ? rh::FilterEdge::Periodic : rh::FilterEdge::Renormalise; }
-
-rh::RobustFilterOptions robust_options(const RoughnessCommandOptions& o) {
-  rh::RobustFilterOptions r;
-  r.lambda_c = o.lambda_c;
-  r.edge = edge_of(o);
-  r.order = o.robust_order;
-  return r;
+/// The chain's options from the command line (the form and slope scheme parsed by the caller).
+rh::RoughnessChainOptions chain_options(const RoughnessCommandOptions& o, const Form& form) {
+  rh::RoughnessChainOptions c;
+  c.form.type = form.type;
+  c.form.degree = form.degree;
+  c.lambda_c = o.lambda_c;
+  c.lambda_s = o.lambda_s;
+  c.edge = o.periodic ? rh::FilterEdge::Periodic : rh::FilterEdge::Renormalise;
+  c.robust = o.robust;
+  c.robust_order = o.robust_order;
+  return c;
 }
 
 /// The "robust" entry: iterations, convergence, the biweight cut-off c and the points given weight 0.
-Json robust_entry(int order, int iterations, bool converged, double c, const double* weights, Eigen::Index n) {
-  Eigen::Index zero = 0;
-  for (Eigen::Index k = 0; k < n; ++k) zero += weights[k] == 0.0 ? 1 : 0;
-  return Json{{"method", "ISO 16610-71 robust Gaussian regression, order " + std::to_string(order)}, {"order", order},
-              {"iterations", iterations}, {"converged", converged},
-              {"biweight_c", json_number(c)}, {"zero_weight_points", zero}};
+Json robust_entry(const rh::RobustFilterSummary& r) {
+  return Json{{"method", "ISO 16610-71 robust Gaussian regression, order " + std::to_string(r.order)}, {"order", r.order},
+              {"iterations", r.iterations}, {"converged", r.converged},
+              {"biweight_c", json_number(r.c)}, {"zero_weight_points", r.zero_weight_points}};
 }
 
 Json areal(const std::string& path, const rh::HeightMap& map, const RoughnessCommandOptions& o, const Form& form, rh::SlopeScheme slope) {
-  rh::FormOptions fo;
-  fo.type = form.type;
-  fo.degree = form.degree;
-  const rh::FormRemoval fr = rh::remove_form(map, fo);
-  Json robust;
-  rh::HeightMap roughness;
-  if (o.robust) {
-    const rh::HeightMap primary = o.lambda_s > 0 ? rh::gaussian_lowpass(fr.residual, o.lambda_s, edge_of(o)) : fr.residual;
-    rh::RobustFilterResult rr = rh::robust_gaussian_filter(primary, robust_options(o));
-    robust = robust_entry(o.robust_order, rr.iterations, rr.converged, rr.c, rr.weights.data(), rr.weights.size());
-    roughness = std::move(rr.roughness);
-  } else {
-    rh::GaussianFilterOptions go{o.lambda_c, o.lambda_s, edge_of(o)};
-    roughness = rh::gaussian_filter(fr.residual, go).roughness;
-  }
-  rh::ArealOptions ao;
-  ao.slope = slope;
-  const rh::ArealParameters p = rh::areal_parameters(roughness, ao);
+  rh::RoughnessChainOptions co = chain_options(o, form);
+  co.areal.slope = slope;
+  const rh::ArealRoughness r = rh::roughness_chain(map, co);
+  const rh::ArealParameters& p = r.parameters;
   Json j;
   j["source"] = path;
   j["kind"] = "areal";
@@ -99,11 +82,11 @@ Json areal(const std::string& path, const rh::HeightMap& map, const RoughnessCom
   j["units"] = map.units;
   j["valid_points"] = p.points;
   j["form"] = o.form;
-  j["form_rms_residual"] = fr.rms_residual;
+  j["form_rms_residual"] = r.form.rms_residual;
   j["lambda_c"] = json_number(o.lambda_c > 0 ? o.lambda_c : NAN);
   j["lambda_s"] = json_number(o.lambda_s > 0 ? o.lambda_s : NAN);
   j["filter_edge"] = edge_name(o.periodic);
-  if (o.robust) j["robust"] = std::move(robust);
+  if (r.robust) j["robust"] = robust_entry(r.robust_summary);
   j["slope_scheme"] = o.slope;
   Json q;
   q["Sa"] = json_number(p.Sa);
@@ -128,21 +111,10 @@ Json profile(const std::string& path, const rh::Profile& prof, const RoughnessCo
              rh::ProfileSlopeScheme slope) {
   if (form.type == rh::FormType::Sphere || form.type == rh::FormType::Cylinder)
     throw InvalidInputError("--form " + o.form + " applies to areal maps only; use poly2 for a profile");
-  const rh::Profile levelled = form.degree >= 0 ? rh::remove_form(prof, form.degree) : prof;
-  Json robust;
-  rh::Profile roughness;
-  if (o.robust) {
-    const rh::Profile primary = o.lambda_s > 0 ? rh::gaussian_lowpass(levelled, o.lambda_s, edge_of(o)) : levelled;
-    rh::RobustProfileResult rr = rh::robust_gaussian_filter(primary, robust_options(o));
-    robust = robust_entry(o.robust_order, rr.iterations, rr.converged, rr.c, rr.weights.data(), rr.weights.size());
-    roughness = std::move(rr.roughness);
-  } else {
-    rh::GaussianFilterOptions go{o.lambda_c, o.lambda_s, edge_of(o)};
-    roughness = rh::gaussian_filter(levelled, go).roughness;
-  }
-  rh::ProfileOptions po;
-  po.slope = slope;
-  const rh::ProfileParameters p = rh::profile_parameters(roughness, po);
+  rh::RoughnessChainOptions co = chain_options(o, form);
+  co.profile.slope = slope;
+  const rh::ProfileRoughness r = rh::roughness_chain(prof, co);
+  const rh::ProfileParameters& p = r.parameters;
   Json j;
   j["source"] = path;
   j["kind"] = "profile";
@@ -154,7 +126,7 @@ Json profile(const std::string& path, const rh::Profile& prof, const RoughnessCo
   j["lambda_c"] = json_number(o.lambda_c > 0 ? o.lambda_c : NAN);
   j["lambda_s"] = json_number(o.lambda_s > 0 ? o.lambda_s : NAN);
   j["filter_edge"] = edge_name(o.periodic);
-  if (o.robust) j["robust"] = std::move(robust);
+  if (r.robust) j["robust"] = robust_entry(r.robust_summary);
   j["slope_scheme"] = o.slope;
   Json q;
   q["Ra"] = json_number(p.Ra);

@@ -23,6 +23,7 @@ grainshape_add_module(NAME roughness
     src/robust_gaussian_filter.cpp
     src/areal_parameters.cpp
     src/profile_parameters.cpp
+    src/roughness_chain.cpp
     src/particle_roughness.cpp
     src/internal/text_io.cpp
     src/internal/md5.cpp

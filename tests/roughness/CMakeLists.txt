@@ -8,5 +8,6 @@ grainshape_add_test_suite(grainshape_roughness_tests
     gaussian_filter_test.cpp
     robust_gaussian_filter_test.cpp
     form_removal_test.cpp
+    roughness_chain_test.cpp
     particle_roughness_test.cpp
   LIBS grainshape::roughness)
