@@ -4,10 +4,7 @@
 
 #include "grainshape/clump/clump_quality.h"
 #include "grainshape/clump/clump_surface.h"
-#include "grainshape/clump/euclidean_distance_transform.h"
-#include "grainshape/clump/favier.h"
-#include "grainshape/clump/ferellec_mcdowell.h"
-#include "grainshape/clump/optimised_clump.h"
+#include "grainshape/clump/generate_clump.h"
 #include "grainshape/clump/union_properties.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
@@ -20,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 namespace grainshape::cli {
 namespace {
@@ -64,7 +62,10 @@ CLI::App* add_clump_command(CLI::App& app, ClumpCommandOptions& o) {
 }
 
 int run_clump(const ClumpCommandOptions& o) {
-  if (o.method != "favier" && o.method != "fm" && o.method != "edt" && o.method != "optimised") {
+  std::optional<ClumpMethod> method;
+  for (ClumpMethod m : clump_methods())
+    if (o.method == to_string(m)) method = m;
+  if (!method) {
     std::cerr << "grainshape: --method must be favier, fm, edt or optimised, got '" << o.method << "'\n";
     return exit_usage;
   }
@@ -81,38 +82,26 @@ int run_clump(const ClumpCommandOptions& o) {
     const LoadedInput input = load_input(o.file, o.input);
     const Mesh& mesh = input.particles.front().mesh;
     const auto t0 = std::chrono::steady_clock::now();
-    Clump clump;
-    if (o.method == "favier") {
-      FavierOptions fo;
-      fo.spheres = o.spheres;
-      fo.distance = o.distance == "min" ? FavierDistance::Min : o.distance == "mean" ? FavierDistance::Mean : FavierDistance::Max;
-      clump = favier_clump(mesh, fo);
-    } else if (o.method == "fm") {
-      FerellecMcDowellOptions fo;
-      fo.dmin = o.dmin;
-      fo.rmin = o.rmin;
-      fo.rstep = o.rstep;
-      fo.pmax = o.pmax;
-      fo.seed = o.seed;
-      fo.max_spheres = o.spheres;
-      clump = ferellec_mcdowell_clump(mesh, fo);
-    } else if (o.method == "edt") {
-      EdtOptions eo;
-      eo.spheres = o.spheres;
-      eo.rmin = o.rmin;
-      eo.div = o.div;
-      eo.voxel_size = o.voxel_size;
-      eo.overlap = o.overlap;
-      eo.rmax_ratio = o.rmax_ratio;
-      clump = edt_clump(mesh, eo);
-    } else {
-      OptimisedClumpOptions oo;
-      oo.spheres = o.spheres;
-      oo.resolution = o.resolution;
-      oo.restarts = o.restarts;
-      oo.seed = o.kmeans_seed;
-      clump = optimised_clump(mesh, oo);
-    }
+    ClumpGeneratorOptions go;
+    go.favier.spheres = o.spheres;
+    go.favier.distance = o.distance == "min" ? FavierDistance::Min : o.distance == "mean" ? FavierDistance::Mean : FavierDistance::Max;
+    go.ferellec_mcdowell.dmin = o.dmin;
+    go.ferellec_mcdowell.rmin = o.rmin;
+    go.ferellec_mcdowell.rstep = o.rstep;
+    go.ferellec_mcdowell.pmax = o.pmax;
+    go.ferellec_mcdowell.seed = o.seed;
+    go.ferellec_mcdowell.max_spheres = o.spheres;
+    go.edt.spheres = o.spheres;
+    go.edt.rmin = o.rmin;
+    go.edt.div = o.div;
+    go.edt.voxel_size = o.voxel_size;
+    go.edt.overlap = o.overlap;
+    go.edt.rmax_ratio = o.rmax_ratio;
+    go.optimised.spheres = o.spheres;
+    go.optimised.resolution = o.resolution;
+    go.optimised.restarts = o.restarts;
+    go.optimised.seed = o.kmeans_seed;
+    const Clump clump = generate_clump(mesh, *method, go);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const UnionProperties u = union_properties(clump);
     Json j;

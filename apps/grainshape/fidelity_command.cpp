@@ -247,9 +247,8 @@ int run_fidelity(const FidelityCommandOptions& o) {
   for (const std::string& n : names) csv << ',' << csv_field(n);
   for (const std::string& n : names) csv << ",err_" << csv_field(n);
   csv << '\n';
-  long selected_faces = 0, selected_particles = 0, max_selected_faces = 0;
-  std::map<std::string, std::pair<long, long>> selected_spheres; // method → (total, particles)
-  std::map<std::string, long> max_selected_spheres;
+  std::vector<long> selected_faces;                          // faces of each particle's selection found
+  std::map<ClumpMethod, std::vector<long>> selected_spheres; // spheres of each, per method
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
 
   for (const std::string& file : o.files) {
@@ -297,9 +296,7 @@ int run_fidelity(const FidelityCommandOptions& o) {
           const Selection fs = select_faces(p.mesh, so, &original);
           Json fj = selection_json(fs);
           if (fs.found) {
-            selected_faces += fs.level.count;
-            ++selected_particles;
-            max_selected_faces = std::max(max_selected_faces, fs.level.count);
+            selected_faces.push_back(fs.level.count);
             if (!o.out_dir.empty()) {
               const std::string path = o.out_dir + "/" + r.stem + "_faces" + std::to_string(fs.level.count) + "." + o.format;
               write_mesh(path, fs.level.mesh);
@@ -313,10 +310,7 @@ int run_fidelity(const FidelityCommandOptions& o) {
               const Selection ss = select_spheres(p.mesh, m, so, &original);
               Json mj = selection_json(ss);
               if (ss.found) {
-                auto& [total, count] = selected_spheres[to_string(m)];
-                total += ss.level.count;
-                ++count;
-                max_selected_spheres[to_string(m)] = std::max(max_selected_spheres[to_string(m)], ss.level.count);
+                selected_spheres[m].push_back(ss.level.count);
                 if (!o.out_dir.empty()) {
                   const std::string path = o.out_dir + "/" + r.stem + "_" + to_string(m) + "_spheres" + std::to_string(ss.level.count) + ".csv";
                   write_clump_csv(ss.level.clump, path);
@@ -345,33 +339,24 @@ int run_fidelity(const FidelityCommandOptions& o) {
   }
 
   if (o.select) {
+    auto cost_json = [](const SelectionCost& c) {
+      Json j;
+      j["particles"] = c.particles;
+      j["selected_total"] = c.selected_total;
+      j["fixed_level"] = c.fixed_level;
+      j["fixed_total"] = c.fixed_total;
+      j["saved"] = json_number(c.saved);
+      j["uniform_level"] = c.uniform_level; // the cheapest single level sufficient for every particle
+      j["uniform_total"] = c.uniform_total;
+      return j;
+    };
     Json cost;
     const long fixed_faces = o.fixed_faces > 0 ? o.fixed_faces : (o.faces.empty() ? 0 : *std::max_element(o.faces.begin(), o.faces.end()));
-    Json fc;
-    fc["particles"] = selected_particles;
-    fc["selected_total"] = selected_faces;
-    fc["fixed_level"] = fixed_faces;
-    fc["fixed_total"] = fixed_faces * selected_particles;
-    fc["saved"] = fixed_faces > 0 && selected_particles > 0 ? json_number(1.0 - static_cast<double>(selected_faces) / static_cast<double>(fixed_faces * selected_particles)) : Json(nullptr);
-    // The cheapest single level the search found sufficient for every particle.
-    fc["uniform_level"] = max_selected_faces;
-    fc["uniform_total"] = max_selected_faces * selected_particles;
-    cost["faces"] = fc;
+    cost["faces"] = cost_json(selection_cost(selected_faces, fixed_faces));
     if (select_spheres_too) {
       Json sc = Json::object();
       const int fixed_spheres = o.fixed_spheres > 0 ? o.fixed_spheres : (o.spheres.empty() ? 0 : *std::max_element(o.spheres.begin(), o.spheres.end()));
-      for (ClumpMethod m : methods) {
-        const auto [total, count] = selected_spheres[to_string(m)];
-        Json mc;
-        mc["particles"] = count;
-        mc["selected_total"] = total;
-        mc["fixed_level"] = fixed_spheres;
-        mc["fixed_total"] = static_cast<long>(fixed_spheres) * count;
-        mc["saved"] = fixed_spheres > 0 && count > 0 ? json_number(1.0 - static_cast<double>(total) / static_cast<double>(fixed_spheres * count)) : Json(nullptr);
-        mc["uniform_level"] = max_selected_spheres[to_string(m)];
-        mc["uniform_total"] = max_selected_spheres[to_string(m)] * count;
-        sc[to_string(m)] = mc;
-      }
+      for (ClumpMethod m : methods) sc[to_string(m)] = cost_json(selection_cost(selected_spheres[m], fixed_spheres));
       cost["spheres"] = sc;
     }
     doc["cost"] = cost;
@@ -389,9 +374,9 @@ int run_fidelity(const FidelityCommandOptions& o) {
         if (l.kind == FidelityLevel::Kind::Faces && l.target == o.match_level && l.ok()) level = &l;
       auto point = [&](const FidelityLevel& l) {
         FormDimensions d;
-        d.S = l.values[static_cast<std::size_t>(r.report.metric_index("S"))];
-        d.I = l.values[static_cast<std::size_t>(r.report.metric_index("I"))];
-        d.L = l.values[static_cast<std::size_t>(r.report.metric_index("L"))];
+        d.S = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::S))];
+        d.I = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::I))];
+        d.L = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::L))];
         return shape_point(d);
       };
       try {

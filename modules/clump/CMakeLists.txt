@@ -10,6 +10,7 @@ grainshape_add_module(NAME clump
     src/ferellec_mcdowell.cpp
     src/euclidean_distance_transform.cpp
     src/optimised_clump.cpp
+    src/generate_clump.cpp
     src/clump_surface.cpp
     src/clump_quality.cpp
     src/internal/voxels.cpp

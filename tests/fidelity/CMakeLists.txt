@@ -4,6 +4,8 @@ grainshape_add_test_suite(grainshape_fidelity_tests
     hausdorff_test.cpp
     fidelity_sweep_test.cpp
     fidelity_select_test.cpp
+    selection_cost_test.cpp
+    fidelity_metric_test.cpp
     shape_distribution_test.cpp
     far_from_origin_test.cpp
   LIBS grainshape::fidelity)

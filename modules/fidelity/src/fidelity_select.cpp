@@ -188,4 +188,21 @@ Selection select_spheres(const Mesh& mesh, ClumpMethod method, const SelectionOp
                        [&](long n) { return spheres_level(mesh, method, static_cast<int>(n), original, o.fidelity); }, names);
 }
 
+SelectionCost selection_cost(const std::vector<long>& selected_counts, long fixed_level) {
+  if (fixed_level < 0) throw InvalidInputError("selection_cost: the fixed level must not be negative");
+  SelectionCost c;
+  c.fixed_level = fixed_level;
+  for (long n : selected_counts) {
+    if (n < 0) throw InvalidInputError("selection_cost: a selected count is negative");
+    c.selected_total += n;
+    c.uniform_level = std::max(c.uniform_level, n);
+  }
+  c.particles = static_cast<long>(selected_counts.size());
+  c.fixed_total = fixed_level * c.particles;
+  if (fixed_level > 0 && c.particles > 0)
+    c.saved = 1.0 - static_cast<double>(c.selected_total) / static_cast<double>(c.fixed_total);
+  c.uniform_total = c.uniform_level * c.particles;
+  return c;
+}
+
 } // namespace grainshape

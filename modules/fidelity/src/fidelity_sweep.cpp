@@ -1,10 +1,6 @@
 #include "grainshape/fidelity/fidelity_sweep.h"
 
 #include <grainshape/clump/clump_surface.h>
-#include <grainshape/clump/euclidean_distance_transform.h>
-#include <grainshape/clump/favier.h>
-#include <grainshape/clump/ferellec_mcdowell.h>
-#include <grainshape/clump/optimised_clump.h>
 #include <grainshape/clump/union_properties.h>
 #include <grainshape/core/convex_hull.h>
 #include <grainshape/core/exceptions.h>
@@ -15,49 +11,6 @@
 #include <numbers>
 
 namespace grainshape {
-
-std::string to_string(ClumpMethod m) {
-  switch (m) {
-  case ClumpMethod::Favier: return "favier";
-  case ClumpMethod::FerellecMcDowell: return "fm";
-  case ClumpMethod::Edt: return "edt";
-  case ClumpMethod::Optimised: return "optimised";
-  }
-  return "?";
-}
-
-ClumpMethod clump_method_from_string(const std::string& name) {
-  for (ClumpMethod m : {ClumpMethod::Favier, ClumpMethod::FerellecMcDowell, ClumpMethod::Edt, ClumpMethod::Optimised})
-    if (name == to_string(m)) return m;
-  throw InvalidInputError("unknown clump method '" + name + "' (known: favier, fm, edt, optimised)");
-}
-
-Clump generate_clump(const Mesh& mesh, ClumpMethod method, int spheres) {
-  if (spheres < 1) throw InvalidInputError("generate_clump: the sphere count must be at least 1 (got " + std::to_string(spheres) + ")");
-  switch (method) {
-  case ClumpMethod::Favier: {
-    FavierOptions o;
-    o.spheres = spheres;
-    return favier_clump(mesh, o);
-  }
-  case ClumpMethod::FerellecMcDowell: {
-    FerellecMcDowellOptions o;
-    o.max_spheres = spheres;
-    return ferellec_mcdowell_clump(mesh, o);
-  }
-  case ClumpMethod::Edt: {
-    EdtOptions o;
-    o.spheres = spheres;
-    return edt_clump(mesh, o);
-  }
-  case ClumpMethod::Optimised: {
-    OptimisedClumpOptions o;
-    o.spheres = spheres;
-    return optimised_clump(mesh, o);
-  }
-  }
-  throw InvalidInputError("generate_clump: unknown method");
-}
 
 std::string to_string(FidelityLevel::Kind k) {
   switch (k) {
@@ -77,14 +30,66 @@ int FidelityReport::metric_index(const std::string& name) const {
 
 namespace {
 
-const char* const kFormIndexNames[] = {
-    "S", "I", "L", "zingg.flatness", "zingg.elongation", "kong_fonseca.flatness", "kong_fonseca.elongation",
-    "potticary.flatness", "potticary.elongation", "potticary.compactness", "angelidakis.flatness",
-    "angelidakis.elongation", "angelidakis.compactness", "krumbein_sphericity", "max_projection_sphericity",
-    "effective_form"};
-constexpr std::size_t kFormIndexCount = sizeof(kFormIndexNames) / sizeof(kFormIndexNames[0]);
+constexpr int kGlobalCount = static_cast<int>(FidelityMetric::S); // volume … inertia.3
+constexpr int kFormIndexCount = static_cast<int>(FidelityMetric::RoundnessWadell) - kGlobalCount;
+
+/// Index in a metric list of `sources` dimension sources (and roundness when `roundness`), or −1.
+int metric_position(FidelityMetric m, std::size_t sources, bool roundness, std::size_t source) {
+  const int k = static_cast<int>(m);
+  if (k < kGlobalCount) return k;
+  if (m == FidelityMetric::RoundnessWadell) return roundness ? kGlobalCount + kFormIndexCount * static_cast<int>(sources) : -1;
+  if (source >= sources) return -1;
+  return kGlobalCount + kFormIndexCount * static_cast<int>(source) + (k - kGlobalCount);
+}
+
+} // namespace
+
+std::string to_string(FidelityMetric m) {
+  switch (m) {
+  case FidelityMetric::Volume: return "volume";
+  case FidelityMetric::Area: return "area";
+  case FidelityMetric::Sphericity: return "sphericity";
+  case FidelityMetric::Convexity: return "convexity";
+  case FidelityMetric::Inertia1: return "inertia.1";
+  case FidelityMetric::Inertia2: return "inertia.2";
+  case FidelityMetric::Inertia3: return "inertia.3";
+  case FidelityMetric::S: return "S";
+  case FidelityMetric::I: return "I";
+  case FidelityMetric::L: return "L";
+  case FidelityMetric::ZinggFlatness: return "zingg.flatness";
+  case FidelityMetric::ZinggElongation: return "zingg.elongation";
+  case FidelityMetric::KongFonsecaFlatness: return "kong_fonseca.flatness";
+  case FidelityMetric::KongFonsecaElongation: return "kong_fonseca.elongation";
+  case FidelityMetric::PotticaryFlatness: return "potticary.flatness";
+  case FidelityMetric::PotticaryElongation: return "potticary.elongation";
+  case FidelityMetric::PotticaryCompactness: return "potticary.compactness";
+  case FidelityMetric::AngelidakisFlatness: return "angelidakis.flatness";
+  case FidelityMetric::AngelidakisElongation: return "angelidakis.elongation";
+  case FidelityMetric::AngelidakisCompactness: return "angelidakis.compactness";
+  case FidelityMetric::KrumbeinSphericity: return "krumbein_sphericity";
+  case FidelityMetric::MaxProjectionSphericity: return "max_projection_sphericity";
+  case FidelityMetric::EffectiveForm: return "effective_form";
+  case FidelityMetric::RoundnessWadell: return "roundness.wadell";
+  }
+  return "?";
+}
+
+bool is_per_dimension_source(FidelityMetric m) {
+  return static_cast<int>(m) >= kGlobalCount && m != FidelityMetric::RoundnessWadell;
+}
+
+int fidelity_metric_index(FidelityMetric metric, const FidelityOptions& options, std::size_t source) {
+  return metric_position(metric, options.dimension_sources.size(), options.roundness, source);
+}
+
+int FidelityReport::index(FidelityMetric metric, std::size_t source) const {
+  return metric_position(metric, dimension_sources, roundness, source);
+}
+
+namespace {
 
 void append_form(std::vector<double>& out, const FormIndices& f) {
+  // In the order of FidelityMetric S … EffectiveForm.
   const double v[kFormIndexCount] = {f.dimensions.S, f.dimensions.I, f.dimensions.L, f.zingg.flatness, f.zingg.elongation,
                                      f.kong_fonseca.flatness, f.kong_fonseca.elongation, f.potticary.flatness,
                                      f.potticary.elongation, f.potticary.compactness, f.angelidakis.flatness,
@@ -139,10 +144,14 @@ std::vector<double> surface_metrics(const Mesh& mesh, const FidelityOptions& o, 
 } // namespace
 
 std::vector<std::string> fidelity_metric_names(const FidelityOptions& o) {
-  std::vector<std::string> names = {"volume", "area", "sphericity", "convexity", "inertia.1", "inertia.2", "inertia.3"};
+  std::vector<std::string> names;
+  for (int k = 0; k < kGlobalCount; ++k) names.push_back(to_string(static_cast<FidelityMetric>(k)));
   for (std::size_t s = 0; s < o.dimension_sources.size(); ++s)
-    for (const char* n : kFormIndexNames) names.push_back(s == 0 ? std::string(n) : to_string(o.dimension_sources[s]) + ":" + n);
-  if (o.roundness) names.emplace_back("roundness.wadell");
+    for (int k = kGlobalCount; k < kGlobalCount + kFormIndexCount; ++k) {
+      const std::string n = to_string(static_cast<FidelityMetric>(k));
+      names.push_back(s == 0 ? n : to_string(o.dimension_sources[s]) + ":" + n);
+    }
+  if (o.roundness) names.push_back(to_string(FidelityMetric::RoundnessWadell));
   return names;
 }
 
@@ -228,6 +237,8 @@ FidelityReport fidelity_sweep(const Mesh& mesh, const std::vector<long>& faces, 
                               const std::vector<ClumpMethod>& methods, const FidelityOptions& o) {
   FidelityReport rep;
   rep.metric_names = fidelity_metric_names(o);
+  rep.dimension_sources = o.dimension_sources.size();
+  rep.roundness = o.roundness;
   FidelityLevel orig;
   orig.kind = FidelityLevel::Kind::Original;
   orig.method = "original";

@@ -6,6 +6,7 @@
 
 #include <grainshape/fidelity/fidelity_sweep.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,26 @@ Selection select_faces(const Mesh& mesh, const SelectionOptions& options, const 
 /// Fewest spheres of `method` within the tolerances; `original` as for select_faces.
 Selection select_spheres(const Mesh& mesh, ClumpMethod method, const SelectionOptions& options,
                          const std::vector<double>* original = nullptr);
+
+/// The DEM cost of modelling each particle with its own selected level instead of one fixed level for
+/// all: the number of faces (or spheres) a scene of the selected particles holds — the cost driver of
+/// polyhedral contact detection and of multi-sphere contacts alike (Angelidakis 2021, §3.3).
+struct SelectionCost {
+  long particles = 0;      ///< particles with a selected model (Selection::found)
+  long selected_total = 0; ///< sum of their selected counts
+  long fixed_level = 0;    ///< the baseline count per particle
+  long fixed_total = 0;    ///< fixed_level × particles
+  /// 1 − selected_total / fixed_total: the fraction of faces (spheres) saved; NaN when fixed_level or
+  /// particles is 0. Negative when the selection needs more than the baseline.
+  double saved = std::numeric_limits<double>::quiet_NaN();
+  /// The largest selected count: the cheapest single level the search found sufficient for every
+  /// particle (uniform_total = uniform_level × particles).
+  long uniform_level = 0;
+  long uniform_total = 0;
+};
+
+/// The cost of the selected counts (Selection::level.count of each found selection) against
+/// `fixed_level`. 	hrow InvalidInputError for a negative count or fixed_level.
+SelectionCost selection_cost(const std::vector<long>& selected_counts, long fixed_level);
 
 } // namespace grainshape

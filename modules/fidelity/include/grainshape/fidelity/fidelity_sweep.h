@@ -5,6 +5,7 @@
 /// relative to the original — the sweep of Angelidakis 2021, §3.3 (Table 3.3, figures 3.5–3.8).
 
 #include <grainshape/clump/clump.h>
+#include <grainshape/clump/generate_clump.h> // ClumpMethod, generate_clump
 #include <grainshape/core/mesh.h>
 #include <grainshape/fidelity/decimate.h>
 #include <grainshape/form/characterise.h>
@@ -15,14 +16,23 @@
 
 namespace grainshape {
 
-/// Clump generators a sweep can use (modules/clump): Favier et al. 1999, Ferellec & McDowell 2010,
-/// the Euclidean distance transform of CLUMP (Angelidakis et al. 2021), and grainshape's optimised clump.
-enum class ClumpMethod { Favier, FerellecMcDowell, Edt, Optimised };
-std::string to_string(ClumpMethod m); ///< "favier", "fm", "edt", "optimised"
-/// \throw InvalidInputError for a name other than those of to_string.
-ClumpMethod clump_method_from_string(const std::string& name);
-/// A clump of `spheres` spheres (at most, for fm and edt, which may stop earlier) with the method's defaults.
-Clump generate_clump(const Mesh& mesh, ClumpMethod method, int spheres);
+/// The descriptors of a fidelity report, by identity. to_string gives the names the report, the CLI's
+/// JSON/CSV and the tolerances use: "volume", "area", "sphericity", "convexity", "inertia.1"–"inertia.3"
+/// (principal moments, ascending), then per dimension source "S", "I", "L", "zingg.flatness",
+/// "zingg.elongation", "kong_fonseca.flatness", "kong_fonseca.elongation", "potticary.flatness",
+/// "potticary.elongation", "potticary.compactness", "angelidakis.flatness", "angelidakis.elongation",
+/// "angelidakis.compactness", "krumbein_sphericity", "max_projection_sphericity", "effective_form"
+/// (form_indices.h), and "roundness.wadell".
+enum class FidelityMetric {
+  Volume, Area, Sphericity, Convexity, Inertia1, Inertia2, Inertia3,
+  S, I, L, ZinggFlatness, ZinggElongation, KongFonsecaFlatness, KongFonsecaElongation, PotticaryFlatness,
+  PotticaryElongation, PotticaryCompactness, AngelidakisFlatness, AngelidakisElongation, AngelidakisCompactness,
+  KrumbeinSphericity, MaxProjectionSphericity, EffectiveForm,
+  RoundnessWadell,
+};
+std::string to_string(FidelityMetric metric); ///< the unprefixed name (above)
+/// True for S … EffectiveForm: reported once per dimension source.
+bool is_per_dimension_source(FidelityMetric metric);
 
 struct FidelityOptions {
   /// Dimension sources of the form indices; the first one gives the unprefixed metric names
@@ -64,8 +74,13 @@ std::string to_string(FidelityLevel::Kind k); ///< "original", "hull", "faces", 
 struct FidelityReport {
   std::vector<std::string> metric_names; ///< the same for every level, in this order
   std::vector<FidelityLevel> levels;     ///< original first, hull second, then faces levels, then sphere levels
-  /// Index of a metric by name, or −1.
+  std::size_t dimension_sources = 0;     ///< FidelityOptions::dimension_sources.size() of the sweep
+  bool roundness = false;                ///< FidelityOptions::roundness of the sweep
+  /// Index of a metric by name (e.g. one the user typed), or −1.
   [[nodiscard]] int metric_index(const std::string& name) const;
+  /// Index of `metric` in metric_names and every level's values/errors — of dimension source `source`
+  /// (0: the first, unprefixed one) for the per-source metrics; −1 when the sweep did not report it.
+  [[nodiscard]] int index(FidelityMetric metric, std::size_t source = 0) const;
 };
 
 /// The metric names fidelity reports for the given options: volume, area, sphericity (Wadell 1932),
@@ -73,6 +88,11 @@ struct FidelityReport {
 /// indices of form_indices.h (zingg.*, kong_fonseca.*, potticary.*, angelidakis.*, krumbein_sphericity,
 /// max_projection_sphericity, effective_form), then roundness.wadell when requested.
 std::vector<std::string> fidelity_metric_names(const FidelityOptions& options = {});
+
+/// Position of `metric` (of dimension source `source` for the per-source metrics) in
+/// fidelity_metric_names(options); −1 when not reported (roundness without options.roundness, a source
+/// beyond options.dimension_sources).
+int fidelity_metric_index(FidelityMetric metric, const FidelityOptions& options, std::size_t source = 0);
 
 /// Descriptors of one closed surface (all metrics of fidelity_metric_names, in that order).
 /// \throw as characterise.
