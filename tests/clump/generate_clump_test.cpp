@@ -89,7 +89,7 @@ TEST_CASE("generate_clump with a sphere count: set_spheres on the defaults", "[c
   REQUIRE_THROWS_AS(generate_clump(m, ClumpMethod::Optimised, -3), InvalidInputError);
 }
 
-TEST_CASE("clump method names round-trip; unknown names and bad options throw", "[clump][generate_clump]") {
+TEST_CASE("clump method names round-trip, unknown names and bad options throw", "[clump][generate_clump]") {
   const std::vector<std::string> names = {"favier", "fm", "edt", "optimised"};
   REQUIRE(clump_methods().size() == names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {

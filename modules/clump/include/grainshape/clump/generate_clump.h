@@ -4,7 +4,7 @@
 /// Ferellec & McDowell 2010 (ferellec_mcdowell.h), the Euclidean distance transform of CLUMP
 /// (Angelidakis et al. 2021; euclidean_distance_transform.h) and grainshape's optimised clump
 /// (optimised_clump.h). Callers that choose the method at run time (the CLI's `clump`, fidelity sweeps)
-/// use this instead of a dispatch of their own (docs/clump.md, "Generators by method").
+/// use this instead of a dispatch of their own (docs/clump.md, header table).
 #include "grainshape/clump/clump.h"
 #include "grainshape/clump/euclidean_distance_transform.h"
 #include "grainshape/clump/favier.h"

@@ -4,7 +4,7 @@
 /// of input it takes, the default file suffix, its writer) and one call, write_export, that writes a
 /// batch of particles or clumps for a target by name. The writers themselves are in the per-engine
 /// headers (yade.h, lammps.h, …, abaqus.h); this is what a command line, a batch runner or a Python
-/// binding needs to offer "--to TARGET" without a dispatch table of its own (docs/export.md, "Targets").
+/// binding needs to offer "--to TARGET" without a dispatch table of its own (docs/export.md, "Target registry").
 
 #include "grainshape/clump/clump.h"
 #include "grainshape/core/mesh.h"
