@@ -8,6 +8,7 @@
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
 #include "grainshape/core/repair.h"
+#include "grainshape/core/transforms.h"
 #include "grainshape/form/characterise.h"
 #ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
 #include "grainshape/roundness/curvature_io.h"
@@ -167,29 +168,39 @@ private:
       std::optional<MassProperties> mp;
       std::optional<ConvexHull> hull;
       std::string form_note;
-      // Mass properties whenever the divergence theorem applies; other defects are reported as problems.
-      if (check.is_integrable() && characterise_ && check.outward) {
+      const bool strict = options_.strict;
+      // A closed, consistently oriented surface wound inward still bounds one solid: that of its reversal
+      // (docs/form.md, "Surfaces that bound no solid as given").
+      const bool inward = check.is_integrable() && check.signed_volume < 0;
+      if (characterise_ && check.finite && check.indices_valid && (check.outward || !strict)) {
         CharacteriseOptions co = *characterise_;
         co.mass = mass_options_;
-        const FormReport form = characterise(solid, co);
-        mp = form.mass;
-        hull = form.hull;
-        add_mass_properties(entry, *mp);
-        add_convex_hull(entry, *hull, mp->volume);
-        add_characterisation(entry, form);
-        form_note = form_summary(form);
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
-        if (roundness_ && roundness_->enabled) form_note += add_roundness(entry, solid, form);
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
-        if (roughness_patch_ > 0) form_note += add_roughness(entry, solid);
-#endif
+        co.reorient_inward = co.from_vertices = true;
+        std::optional<FormReport> form;
+        if (check.is_integrable()) {
+          form = characterise(solid, co); // a solid: its errors are the particle's
+        } else {
+          try {
+            form = characterise(solid, co);
+          } catch (const std::exception& e) {
+            // Too few or coplanar vertices: nothing is defined, which is not an error of the run.
+            entry["form_error"] = e.what();
+            form_note = std::string(", form not characterised (") + e.what() + ")";
+          }
+        }
+        if (form && form->from_vertices)
+          form_note = add_vertex_form(entry, solid, *form);
+        else if (form)
+          form_note = add_solid_form(entry, p, check, solid, *form, mp, hull);
       } else if (check.is_integrable()) {
-        mp = mass_properties(solid, mass_options_);
+        const bool reorient = inward && !strict;
+        mp = mass_properties(reorient ? with_faces_reversed(solid) : solid, mass_options_);
+        if (reorient) warn_reoriented(p, check);
+        entry["reoriented"] = reorient;
         add_mass_properties(entry, *mp);
         hull = convex_hull(solid);
         add_convex_hull(entry, *hull, mp->volume);
-        if (characterise_) form_note = ", form not characterised (the enclosed volume is not positive)";
+        if (characterise_) form_note = ", form not characterised (the enclosed volume is not positive; --strict)";
       }
       if (repair_report) entry["repair"] = *repair_report;
       std::cerr << summary(p, check, mp, hull, repair_report) << form_note << '\n';
@@ -198,6 +209,61 @@ private:
       if (repair_report && !entry.contains("repair")) entry["repair"] = *repair_report;
       fail_particle(entry, p, e.what());
     }
+  }
+
+  static void warn_reoriented(const Particle& p, const MeshCheck& check) {
+    std::cerr << "grainshape: warning: " << label(p) << ": closed surface wound inward (signed volume "
+              << number(check.signed_volume)
+              << "): measured as the solid it encloses, faces reversed (--strict refuses)\n";
+  }
+
+  /// A closed surface's form (reversed first when wound inward): the mass-property keys, the hull, then
+  /// characterise's keys, roundness and roughness. Returns the summary-line note.
+  std::string add_solid_form(Json& entry, const Particle& p, const MeshCheck& check, const Mesh& solid,
+                             const FormReport& form, std::optional<MassProperties>& mp,
+                             std::optional<ConvexHull>& hull) {
+    if (form.reoriented) warn_reoriented(p, check);
+    // Curvature and roughness need the outward normals, so they see the reversed faces too.
+    const Mesh reversed = form.reoriented ? with_faces_reversed(solid) : Mesh{};
+    const Mesh& oriented = form.reoriented ? reversed : solid;
+    mp = form.mass;
+    hull = form.hull;
+    entry["reoriented"] = form.reoriented;
+    add_mass_properties(entry, *mp);
+    add_convex_hull(entry, *hull, mp->volume);
+    entry["from_vertices"] = false;
+    add_characterisation(entry, form);
+    std::string note = form_summary(form);
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+    if (roundness_ && roundness_->enabled) note += add_roundness(entry, oriented, form);
+#endif
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+    if (roughness_patch_ > 0) note += add_roughness(entry, oriented);
+#endif
+    return note;
+  }
+
+  /// A surface that bounds no solid: the hull of its vertices and what characterise computed from the
+  /// vertices and faces, "skipped" listing the rest (docs/cli.md). Returns the summary-line note.
+  std::string add_vertex_form(Json& entry, const Mesh& solid, const FormReport& form) {
+    entry["from_vertices"] = true;
+    entry["hull_volume"] = form.hull.volume;
+    entry["hull_area"] = form.hull.surface_area;
+    add_characterisation(entry, form);
+    Json skipped = Json::array();
+    for (const SkippedQuantity& s : form.skipped) skipped.push_back(Json{{"quantity", s.quantity}, {"reason", s.reason}});
+    const std::string reason = form.skipped.empty() ? std::string() : form.skipped.front().reason;
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+    if (roundness_ && roundness_->enabled) {
+      add_roundness(entry, solid, form);
+      skipped.push_back(Json{{"quantity", "roundness"}, {"reason", reason}});
+    }
+#endif
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+    if (roughness_patch_ > 0) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
+#endif
+    entry["skipped"] = std::move(skipped);
+    return ", form from the vertices only (hull V=" + number(form.hull.volume) + ")" + form_summary(form);
   }
 
 #ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
@@ -235,18 +301,39 @@ private:
       }
     }
     Json r;
-    try {
-      RoundnessOptions opt;
-      if (form.inscribed_sphere && form.inscribed_sphere->ok())
-        opt.inscribed_radius = form.inscribed_sphere->value->sphere.radius;
-      const Roundness round = roundness(mesh, *curvature, opt);
-      r = roundness_json(round);
-      r["angularity_kong_fonseca"] =
-          kong_fonseca_angularity(mesh, *curvature, round.inscribed_radius, opt.corner_tolerance);
-      note += ", roundness " + number(round.wadell) + " (Wadell)";
-    } catch (const std::exception& e) {
-      r["error"] = e.what();
+    // Wadell and Wentworth roundness and the corners are measured against the maximal inscribed sphere
+    // (roundness.h: Wadell 1932, Angelidakis 2021 ch. 2), and so is the Kong-Fonseca angularity: they use
+    // characterise's sphere, never a second computation of it, and are skipped without it.
+    std::string skipped;
+    if (form.from_vertices)
+      skipped = "roundness and angularity need the inscribed sphere and the enclosed solid; " +
+                (form.skipped.empty() ? std::string("the surface bounds no solid") : form.skipped.front().reason);
+    else if (!form.inscribed_sphere)
+      skipped = "Wadell and Wentworth roundness, the corners and the Kong-Fonseca angularity are measured against "
+                "the maximal inscribed sphere, which --no-inscribed-sphere skipped";
+    if (!skipped.empty()) {
+      r["skipped"] = skipped;
+      note += ", roundness skipped";
+    } else if (!form.inscribed_sphere->ok()) {
+      r["error"] = "the maximal inscribed sphere failed: " + form.inscribed_sphere->error;
       note += ", roundness failed (see the JSON)";
+    } else {
+      try {
+        RoundnessOptions opt;
+        opt.inscribed_radius = form.inscribed_sphere->value->sphere.radius;
+        const Roundness round = roundness(mesh, *curvature, opt);
+        r = roundness_json(round);
+        r["angularity_kong_fonseca"] =
+            kong_fonseca_angularity(mesh, *curvature, round.inscribed_radius, opt.corner_tolerance);
+        note += ", roundness " + number(round.wadell) + " (Wadell)";
+      } catch (const std::exception& e) {
+        r["error"] = e.what();
+        note += ", roundness failed (see the JSON)";
+      }
+    }
+    if (form.from_vertices) { // the ellipsoid overlap is a volume: it needs the solid too
+      entry["roundness"] = std::move(r);
+      return note;
     }
     try {
       HarknessZervosOptions ho;
@@ -273,7 +360,7 @@ private:
   /// ", sphericity 0.806, min_volume: angelidakis compact, zingg spheroid" plus the failed methods.
   static std::string form_summary(const FormReport& f) {
     std::ostringstream s;
-    s << ", sphericity " << number(f.sphericity_wadell);
+    if (!f.from_vertices) s << ", sphericity " << number(f.sphericity_wadell);
     std::vector<std::string> failed;
     for (const ObbResult& b : f.obbs)
       if (!b.ok()) failed.push_back("obb " + to_string(b.method));
@@ -435,8 +522,8 @@ std::vector<CsvColumn> csv_columns(const CharacteriseOptions& o, bool roundness)
   auto add = [&](const std::string& name, const std::string& pointer) {
     cols.push_back({name, Json::json_pointer(pointer)});
   };
-  for (const char* k : {"source", "name", "vertices", "faces", "valid_solid", "volume", "surface_area",
-                        "hull_volume", "convexity", "sphericity_wadell"})
+  for (const char* k : {"source", "name", "vertices", "faces", "valid_solid", "reoriented", "from_vertices",
+                        "volume", "surface_area", "hull_volume", "convexity", "sphericity_wadell"})
     add(k, std::string("/") + k);
   std::vector<ObbMethod> boxes;
   std::vector<EllipsoidMethod> ellipsoids;
@@ -499,7 +586,7 @@ std::vector<CsvColumn> csv_columns(const CharacteriseOptions& o, bool roundness)
     for (const char* k : {"estimator", "mean_H", "mean_K", "total_K", "max_k1", "min_k2", "error"})
       add(std::string("curvature.") + k, std::string("/curvature/") + k);
     for (const char* k : {"inscribed_radius", "wadell", "wentworth", "corners", "angularity_kong_fonseca",
-                          "angularity_harkness_zervos", "error"})
+                          "angularity_harkness_zervos", "skipped", "error"})
       add(std::string("roundness.") + k, std::string("/roundness/") + k);
   }
   add("error", "/error");

@@ -26,6 +26,9 @@ struct InfoOptions {
   bool exact = false;              ///< Arithmetic::Exact for mass properties
   double density = 1.0;            ///< mass per unit volume
   bool self_intersections = true;  ///< run the (costlier) self-intersection check
+  /// --strict: refuse what CharacteriseOptions::reorient_inward and ::from_vertices accept: an inward
+  /// surface keeps its negative volume and is not characterised, a surface bounding no solid gets no form.
+  bool strict = false;
   std::string json_path;           ///< empty = JSON to stdout
   /// Images, tetrahedral meshes, point clouds (imaging module): --voxel-size, --min-voxels, --labels,
   /// --reconstruction, --neighbours (inputs.h).

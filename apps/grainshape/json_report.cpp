@@ -172,7 +172,7 @@ void add_characterisation(Json& particle, const FormReport& r) {
     });
   if (r.orientation_tensor)
     particle["orientation_tensor"] = result_json(*r.orientation_tensor, orientation_tensor_json);
-  particle["sphericity_wadell"] = r.sphericity_wadell;
+  if (!r.from_vertices) particle["sphericity_wadell"] = r.sphericity_wadell;
   Json forms = Json::object();
   for (const FormSourceResult& f : r.forms) forms[f.name] = result_json(f, form_indices_json);
   particle["form"] = std::move(forms);

@@ -60,7 +60,8 @@ void add_convex_hull(Json& particle, const ConvexHull& hull, double volume);
 
 /// The keys `characterise` adds after "convexity" (docs/cli.md): "obb", "ellipsoid", "bounding_sphere",
 /// "inscribed_sphere", "orientation_tensor", "sphericity_wadell", "form". A method that
-/// failed appears as {"error": message}; a section that was not requested is absent.
+/// failed appears as {"error": message}; a section that was not requested is absent, and so are
+/// "inscribed_sphere" and "sphericity_wadell" when report.from_vertices.
 void add_characterisation(Json& particle, const FormReport& report);
 
 /// One "form" entry: "dimensions" [S, I, L], "zingg", "kong_fonseca", "potticary", "angelidakis",

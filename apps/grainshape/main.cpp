@@ -50,6 +50,9 @@ int run(int argc, char** argv) {
             },
             "POSITIVE"));
     cmd->add_flag("--no-self-intersections", no_self_intersections, "Skip the (costlier) self-intersection test");
+    cmd->add_flag("--strict", info.strict,
+                  "Do not reverse a closed surface wound inward (its volume stays negative, no form), and give a "
+                  "surface that bounds no solid no form from its vertices");
     cmd->add_option("--json", info.json_path, "Write the JSON report to this file instead of stdout");
     add_input_options(cmd, info.input); // images, tetrahedral meshes, point clouds (inputs.h)
   };

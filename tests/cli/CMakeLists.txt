@@ -13,7 +13,7 @@ set(cases
   missing_file bad_file bad_corpus_file batch usage_errors
   convert_roundtrip convert_repair convert_errors readers_convert readers_warnings
   characterise_cube characterise_methods characterise_csv characterise_open_mesh characterise_usage_errors
-  characterise_obb_budget)
+  characterise_obb_budget characterise_inward)
 if(TARGET grainshape::clump)
   list(APPEND cases clump_cube clump_optimised clump_surface clump_errors)
 endif()
@@ -26,7 +26,7 @@ if(TARGET grainshape::roughness)
     characterise_roughness)
 endif()
 if(TARGET grainshape::roundness)
-  list(APPEND cases characterise_roundness)
+  list(APPEND cases characterise_roundness characterise_no_inscribed_sphere)
 endif()
 if(TARGET grainshape::imaging)
   list(APPEND cases info_image)

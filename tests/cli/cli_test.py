@@ -454,15 +454,97 @@ def test_characterise_csv():
 
 
 def test_characterise_open_mesh():
-    doc, p = characterise_json(OPEN_CUBE)
-    q = doc["particles"][0]
-    check(not any(k in q for k in FORM_KEYS), "no form keys for an open surface")
+    # An open surface still has a hull, boxes, a bounding sphere and an orientation tensor: they are reported,
+    # marked from_vertices, and what needs the enclosed solid is listed in "skipped" (docs/form.md).
+    doc, p = characterise_json("--obb", "aabb,inertia", OPEN_CUBE)
     check(doc["errors"] == [], "an open surface is reported, not an error")
+    q = doc["particles"][0]
+    check(q["from_vertices"] is True, "from_vertices")
+    for k in ("volume", "convexity", "sphericity_wadell", "inscribed_sphere", "reoriented"):
+        check(k not in q, f"no {k} without a closed surface")
+    close(q["hull_volume"], 1.0, 1e-15, "hull of the open cube = the unit cube")
+    close(q["hull_area"], 6.0, 1e-15, "hull area of the open cube")
+    check(list(q["obb"]) == ["aabb", "min_volume"], f"no inertia box: {list(q['obb'])}")
+    check(q["obb"]["aabb"]["dimensions"] == [1, 1, 1], f"aabb exact: {q['obb']['aabb']}")
+    for i in range(3):
+        close(q["obb"]["min_volume"]["dimensions"][i], 1.0, 1e-12, f"min_volume dimensions[{i}]")
+    close(q["bounding_sphere"]["radius"], math.sqrt(3) / 2, 1e-15, "bounding sphere of the unit cube's corners")
+    # Five unit faces: two along x, two along y, one along z.
+    ev = q["orientation_tensor"]["eigenvalues"]
+    for got, want in zip(ev, (0.4, 0.4, 0.2)):
+        close(got, want, 1e-15, "orientation tensor of the five faces")
+    check(q["form"]["min_volume"]["angelidakis"]["class"] == "compact", "open cube's box is compact")
+    skipped = [s["quantity"] for s in q["skipped"]]
+    for k in ("mass_properties", "convexity", "sphericity_wadell", "inscribed_sphere", "obb.inertia"):
+        check(k in skipped, f"{k} listed as skipped: {skipped}")
+    check(all("open (4 boundary edges)" in s["reason"] for s in q["skipped"]), f"reasons {q['skipped']}")
+    check("form from the vertices only" in p.stderr, f"summary: {p.stderr}")
+    # --strict: nothing from the vertices, as before.
+    doc, _ = characterise_json("--strict", OPEN_CUBE)
+    q = doc["particles"][0]
+    check(not any(k in q for k in FORM_KEYS + ["from_vertices", "skipped", "hull_volume"]), "--strict: no form")
     doc, _ = characterise_json("--repair", OPEN_CUBE)
     q = doc["particles"][0]
     for k in FORM_KEYS:
         check(k in q, f"{k} after --repair")
+    check(q["from_vertices"] is False, "a repaired cube is a solid")
     check(q["form"]["min_volume"]["angelidakis"]["class"] == "compact", "repaired cube is compact")
+
+
+def write_reversed(src, dst):
+    """The OBJ src with every face's winding reversed (a b c -> a c b)."""
+    with open(src) as f, open(dst, "w") as g:
+        for line in f:
+            w = line.split()
+            g.write(f"f {w[1]} {w[3]} {w[2]}\n" if w and w[0] == "f" else line)
+
+
+def test_characterise_inward():
+    # A closed surface wound inward encloses the same solid as the outward one: every number is identical,
+    # only the check results, "reoriented" and the source differ.
+    sphere, inward = os.path.join(WORK, "sphere.obj"), os.path.join(WORK, "inward_sphere.obj")
+    write_icosphere(sphere, 2)
+    write_reversed(sphere, inward)
+    args = ("--no-self-intersections", "--obb", "aabb,pca", "--ellipsoid", "lsq,mvee")
+    (a, _), (b, p) = characterise_json(*args, sphere), characterise_json(*args, inward)
+    qa, qb = a["particles"][0], b["particles"][0]
+    check(qa["reoriented"] is False and qb["reoriented"] is True, "reoriented flag")
+    check(qb["outward"] is False and qb["valid_solid"] is False, "the check still says inward")
+    check("oriented inward (negative volume)" in qb["problems"], f"problems {qb.get('problems')}")
+    check(qb["volume"] > 0 and qb["volume"] == qa["volume"], f"volume {qb['volume']} vs {qa['volume']}")
+    same = {"source", "name", "outward", "valid_solid", "problems", "reoriented"}
+    diff = [k for k in set(qa) | set(qb) if k not in same and qa.get(k) != qb.get(k)]
+    check(not diff, f"inward and outward differ in {diff}")
+    warnings = [l for l in stderr_lines(p) if l.startswith("grainshape: warning")]
+    check(len(warnings) == 1 and "wound inward" in warnings[0] and "--strict" in warnings[0], f"stderr: {p.stderr}")
+    # The CSV has the flag.
+    out_csv = os.path.join(WORK, "inward.csv")
+    run("characterise", "--no-self-intersections", "--csv", out_csv, sphere, inward, expect=0)
+    import csv
+    with open(out_csv, newline="") as f:
+        rows = list(csv.reader(f))
+    col = rows[0].index("reoriented")
+    check([r[col] for r in rows[1:]] == ["false", "true"], f"CSV reoriented column: {[r[col] for r in rows[1:]]}")
+    check(rows[1][rows[0].index("volume")] == rows[2][rows[0].index("volume")], "CSV volumes equal")
+    # info: the enclosed solid's volume, and the unit cube's exact values.
+    cube = os.path.join(WORK, "inward_cube.obj")
+    write_reversed(CUBE, cube)
+    doc, p = info_json(cube)
+    q = doc["particles"][0]
+    check(q["reoriented"] is True and q["outward"] is False, "info: reoriented, check result kept")
+    close(q["volume"], 1.0, 0, "info: volume of the inward cube")
+    close(q["convexity"], 1.0, 1e-15, "info: convexity of the inward cube")
+    check("wound inward" in p.stderr, f"info warns: {p.stderr}")
+    # --strict keeps the refusal: negative volume, no form.
+    doc, p = info_json("--strict", cube)
+    q = doc["particles"][0]
+    check(q["reoriented"] is False, "--strict: not reoriented")
+    close(q["volume"], -1.0, 0, "--strict: the signed volume")
+    doc, p = characterise_json("--strict", inward)
+    q = doc["particles"][0]
+    check(not any(k in q for k in FORM_KEYS), "--strict: not characterised")
+    check(q["volume"] < 0 and "form not characterised" in p.stderr, f"--strict summary: {p.stderr}")
+    check("wound inward" not in p.stderr, "--strict: no reorientation warning")
 
 
 def test_characterise_obb_budget():
@@ -882,6 +964,33 @@ def test_characterise_roundness():
 # ------------------------------------------------------------------------------------------- export
 # grainshape export / convert --to (docs/cli.md, docs/export.md). Numbers from analytic truth: the unit
 # cube (V = 1) and clumps of disjoint spheres (V = n·4πr³/3).
+
+def test_characterise_no_inscribed_sphere():
+    # --no-inscribed-sphere saves the sphere: roundness does not compute it again. Wadell and Wentworth
+    # roundness, the corners and the Kong-Fonseca angularity are measured against it and are skipped with
+    # the reason; curvature and the Harkness-Zervos angularity do not need it and are still reported.
+    grain = os.path.join(WORK, "rounded_box.obj")
+    write_rounded_box_obj(grain, 2.4, 2.2, 2.0, 0.7, 12)
+    csv_path = os.path.join(WORK, "report.csv")
+    full, _ = characterise_json("--no-self-intersections", grain)
+    doc, p = characterise_json("--no-self-intersections", "--no-inscribed-sphere", "--csv", csv_path, grain)
+    check(doc["errors"] == [], f"errors: {doc['errors']}")
+    a, q = full["particles"][0], doc["particles"][0]
+    check("inscribed_sphere" not in q, "no inscribed sphere")
+    r = q["roundness"]
+    check("inscribed sphere" in r["skipped"] and "--no-inscribed-sphere" in r["skipped"], f"reason: {r}")
+    for k in ("inscribed_radius", "wadell", "wentworth", "corners", "angularity_kong_fonseca"):
+        check(k not in r, f"{k} skipped")
+    check(q["curvature"] == a["curvature"], "curvature as without the flag")
+    check(r["angularity_harkness_zervos"] == a["roundness"]["angularity_harkness_zervos"], "Harkness-Zervos kept")
+    # With the sphere, roundness uses characterise's radius (computed once).
+    check(a["roundness"]["inscribed_radius"] == a["inscribed_sphere"]["radius"], "one R_in")
+    check("roundness skipped" in p.stderr, f"summary: {p.stderr}")
+    with open(csv_path) as f:
+        head, row = f.readline().rstrip("\n").split(","), f.readline()
+    check("roundness.skipped" in head, f"CSV columns {head}")
+    check("no-inscribed-sphere" in row, f"CSV row has the reason: {row}")
+
 
 def write_sphere_csv(path, spheres):
     with open(path, "w") as f:

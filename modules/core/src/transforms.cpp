@@ -64,6 +64,13 @@ Mesh scaled(const Mesh& mesh, double s, const Eigen::Vector3d& c) {
   return out;
 }
 
+Mesh with_faces_reversed(const Mesh& mesh) {
+  Mesh out = mesh;
+  out.F.col(1).swap(out.F.col(2));
+  if (out.has_normals()) out.N = -out.N;
+  return out;
+}
+
 PrincipalPose principal_pose(const Mesh& mesh) {
   const MassProperties mp = mass_properties(mesh);
   PrincipalPose pose;

@@ -101,6 +101,7 @@ CharacteriseOptions characterise_options(const FidelityOptions& o) {
   co.bounding_sphere = false;
   co.inscribed_sphere = false;
   co.orientation_tensor = false;
+  co.from_vertices = false; // every metric compares solids: a surface that bounds none is an error here
   return co;
 }
 

@@ -1,9 +1,13 @@
 #include "grainshape/form/characterise.h"
 
+#include <grainshape/core/checks.h>
 #include <grainshape/core/exceptions.h>
+#include <grainshape/core/transforms.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
+#include <limits>
 #include <string>
 
 namespace grainshape {
@@ -32,6 +36,27 @@ template <class T>
 void add_unique(std::vector<T>& list, T m) {
   if (std::find(list.begin(), list.end(), m) == list.end()) list.push_back(m);
 }
+
+std::string count(std::int64_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+/// Why a checked surface bounds no solid as given, e.g. "open (4 boundary edges)"; empty when it does
+/// (closed, consistently oriented, non-zero signed volume).
+std::string why_no_solid(const MeshCheck& c) {
+  std::string out;
+  auto add = [&out](const std::string& s) { out += (out.empty() ? "" : ", ") + s; };
+  if (c.boundary_edges > 0) add("open (" + count(c.boundary_edges, "boundary edge", "boundary edges") + ")");
+  if (c.non_manifold_edges > 0)
+    add("non-manifold (" + count(c.non_manifold_edges, "edge in three or more faces", "edges in three or more faces") + ")");
+  if (c.inconsistent_edges > 0)
+    add("inconsistently oriented (" + count(c.inconsistent_edges, "edge", "edges") + ")");
+  // A non-finite volume (coordinates that overflow) is left to mass_properties, which says so.
+  if (out.empty() && c.signed_volume == 0) add("closed but enclosing no volume");
+  return out;
+}
+
+const char* needs_solid = "needs the solid a closed, consistently oriented surface encloses; this surface is ";
 
 } // namespace
 
@@ -65,15 +90,49 @@ const EllipsoidResult* FormReport::find(EllipsoidMethod method) const {
   return nullptr;
 }
 
-FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options) {
+FormReport characterise(const Mesh& input, const CharacteriseOptions& options) {
   FormReport report;
-  report.mass = mass_properties(mesh, options.mass);
-  if (!(report.mass.volume > 0))
-    throw InvalidInputError("characterise: the enclosed volume is not positive (" +
-                            std::to_string(report.mass.volume) + "); is the mesh oriented inward?");
-  report.hull = convex_hull(mesh);
-  report.convexity = convexity(report.mass.volume, report.hull.volume);
-  report.sphericity_wadell = wadell_sphericity(report.mass.volume, report.mass.surface_area);
+  CheckOptions check_options;
+  check_options.self_intersections = false; // warnings only: the divergence theorem still applies
+  const MeshCheck check = check_mesh(input, check_options);
+  if (input.num_vertices() == 0 || input.num_faces() == 0)
+    throw InvalidInputError("characterise: the mesh is empty (" + std::to_string(input.num_vertices()) +
+                            " vertices, " + std::to_string(input.num_faces()) + " faces)");
+  if (!check.finite) throw InvalidInputError("characterise: the mesh has non-finite coordinates");
+  if (!check.indices_valid) throw InvalidInputError("characterise: a face index is out of range");
+  const std::string no_solid = why_no_solid(check);
+  Mesh reversed;
+  if (no_solid.empty() && check.signed_volume < 0) {
+    if (!options.reorient_inward)
+      throw InvalidInputError("characterise: the enclosed volume is not positive (" +
+                              std::to_string(check.signed_volume) + "); the mesh is oriented inward");
+    reversed = with_faces_reversed(input);
+    report.reoriented = true;
+  }
+  const Mesh& mesh = report.reoriented ? reversed : input;
+  if (!no_solid.empty()) {
+    if (!options.from_vertices) {
+      if (check.closed && check.oriented)
+        throw InvalidInputError("characterise: the surface is " + no_solid);
+      throw TopologyError("characterise: the surface is " + no_solid + "; it bounds no solid");
+    }
+    report.from_vertices = true;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    report.mass.volume = report.mass.surface_area = report.mass.mass = nan;
+    report.convexity = report.sphericity_wadell = nan;
+    const std::string reason = needs_solid + no_solid;
+    for (const char* q : {"mass_properties", "convexity", "sphericity_wadell"}) report.skipped.push_back({q, reason});
+    if (options.inscribed_sphere) report.skipped.push_back({"inscribed_sphere", reason});
+    report.hull = convex_hull(mesh);
+  } else {
+    report.mass = mass_properties(mesh, options.mass);
+    if (!(report.mass.volume > 0))
+      throw InvalidInputError("characterise: the enclosed volume is not positive (" +
+                              std::to_string(report.mass.volume) + ")");
+    report.hull = convex_hull(mesh);
+    report.convexity = convexity(report.mass.volume, report.hull.volume);
+    report.sphericity_wadell = wadell_sphericity(report.mass.volume, report.mass.surface_area);
+  }
 
   std::vector<ObbMethod> boxes;
   std::vector<EllipsoidMethod> ellipsoids;
@@ -86,7 +145,14 @@ FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options) {
       add_unique(ellipsoids, s.ellipsoid);
   }
 
+  // Without a solid, the inertia frame and the inertia-equivalent ellipsoid do not exist.
+  const auto needs_mass = [&](const std::string& name) {
+    if (!report.from_vertices) return false;
+    report.skipped.push_back({name, needs_solid + no_solid});
+    return true;
+  };
   for (const ObbMethod m : boxes) {
+    if (m == ObbMethod::Inertia && needs_mass("obb.inertia")) continue;
     ObbResult r;
     r.method = m;
     ObbOptions o = options.obb;
@@ -95,6 +161,7 @@ FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options) {
     report.obbs.push_back(std::move(r));
   }
   for (const EllipsoidMethod m : ellipsoids) {
+    if (m == EllipsoidMethod::Inertia && needs_mass("ellipsoid.inertia")) continue;
     EllipsoidResult r;
     r.method = m;
     EllipsoidOptions o = options.ellipsoid;
@@ -106,7 +173,7 @@ FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options) {
     report.bounding_sphere.emplace();
     attempt(*report.bounding_sphere, [&] { return minimal_bounding_sphere(mesh); });
   }
-  if (options.inscribed_sphere) {
+  if (options.inscribed_sphere && !report.from_vertices) {
     report.inscribed_sphere.emplace();
     attempt(*report.inscribed_sphere, [&] { return maximal_inscribed_sphere(mesh, options.inscribed); });
   }
@@ -123,12 +190,21 @@ FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options) {
     std::string failed;
     if (s.kind == DimensionSource::Kind::Box) {
       const ObbResult* box = report.find(s.box);
+      if (!box) {
+        report.skipped.push_back({"form." + r.name, "its box " + to_string(s.box) + " " + needs_solid + no_solid});
+        continue;
+      }
       if (box->ok())
         dims = box->value->extents;
       else
         failed = "bounding box " + to_string(s.box) + " failed: " + box->error;
     } else {
       const EllipsoidResult* e = report.find(s.ellipsoid);
+      if (!e) {
+        report.skipped.push_back(
+            {"form." + r.name, "its ellipsoid " + to_string(s.ellipsoid) + " " + needs_solid + no_solid});
+        continue;
+      }
       if (e->ok())
         dims = 2 * e->value->semi_axes;
       else

@@ -18,6 +18,11 @@ Mesh translated(const Mesh& mesh, const Eigen::Vector3d& t);
 /// x' = s (x − c) + c about the centre c (default the origin). \throw InvalidInputError when s ≤ 0 or not finite.
 Mesh scaled(const Mesh& mesh, double s, const Eigen::Vector3d& c = Eigen::Vector3d::Zero());
 
+/// The same surface wound the other way: each face (a, b, c) becomes (a, c, b), normals negated. A closed,
+/// consistently oriented surface wound inward (negative signed volume) bounds the same solid as its
+/// reversal, which is wound outward. Vertices and the order of faces are kept.
+Mesh with_faces_reversed(const Mesh& mesh);
+
 /// The rigid motion that puts a particle at its centroid in its principal frame, and its inverse.
 /// x_principal = rotation · (x − translation); x = rotationᵀ · x_principal + translation.
 struct PrincipalPose {

@@ -3,6 +3,18 @@
 /// Form characterisation of one particle in one call: mass properties, convex hull, bounding boxes,
 /// fitted ellipsoids, bounding and inscribed spheres, the surface orientation tensor, and every form
 /// index and class of form_indices.h for each requested source of the dimensions S ≤ I ≤ L.
+///
+/// What is characterised (docs/form.md, "Surfaces that bound no solid as given"):
+/// - a closed, consistently oriented surface enclosing a positive volume: everything;
+/// - the same wound inward (negative signed volume): it still bounds one solid without ambiguity, so
+///   its faces are reversed and that solid is characterised (FormReport::reoriented);
+/// - any other surface (open, non-manifold edges, inconsistently oriented, enclosing no volume): only
+///   what the vertices and faces define without an enclosed solid (FormReport::from_vertices): the
+///   convex hull of the vertices, the aabb, pca, cgal and exact (min_*) boxes, the lsq and mvee
+///   ellipsoids, the bounding sphere, the orientation tensor (Bagi & Orosz 2020 define it from face
+///   normals up to sign) and the form indices of those sources. Volume, mass properties, convexity,
+///   Wadell sphericity, the inscribed sphere, the inertia box and the inertia ellipsoid need the solid
+///   and are listed in FormReport::skipped with the reason.
 
 #include <grainshape/core/convex_hull.h>
 #include <grainshape/core/mass_properties.h>
@@ -53,6 +65,22 @@ struct CharacteriseOptions {
   ObbOptions obb;                 ///< seed, tolerance and work budget of the box methods; `method` is ignored
   EllipsoidOptions ellipsoid;     ///< MVEE tolerance and iterations; `method` is ignored
   InscribedOptions inscribed;     ///< inscribed-sphere method and resolution
+  /// A closed, consistently oriented surface wound inward: true = characterise the solid it encloses
+  /// (faces reversed, FormReport::reoriented); false = refuse it (InvalidInputError).
+  bool reorient_inward = true;
+  /// A surface that bounds no solid as given (open, non-manifold edges, inconsistently oriented or
+  /// enclosing no volume): true = report what the vertices and faces alone define
+  /// (FormReport::from_vertices); false = refuse it (TopologyError, InvalidInputError for no volume).
+  bool from_vertices = true;
+};
+
+/// A quantity characterise did not compute because the surface bounds no solid, and why.
+struct SkippedQuantity {
+  /// The quantity: "mass_properties" (volume, surface area, mass, centroid, inertia), "convexity",
+  /// "sphericity_wadell", "inscribed_sphere", "obb.inertia", "ellipsoid.inertia", or "form.<source>"
+  /// for a dimension source that is one of those.
+  std::string quantity;
+  std::string reason; ///< e.g. "needs a closed surface; this one is open (4 boundary edges)"
 };
 
 /// The result of one auxiliary method: either `value` or the message of the exception it threw
@@ -80,10 +108,20 @@ struct FormSourceResult : MethodResult<FormIndices> {
 };
 
 struct FormReport {
+  /// Of the enclosed solid (of the reversed faces when `reoriented`); default-constructed with NaN
+  /// volume, area and mass when `from_vertices`.
   MassProperties mass;
-  ConvexHull hull;
-  double convexity = 0;         ///< V / V_hull
-  double sphericity_wadell = 0; ///< (36πV²)^(1/3) / A
+  ConvexHull hull;              ///< of the vertices (the same as the solid's hull when there is one)
+  double convexity = 0;         ///< V / V_hull; NaN when from_vertices
+  double sphericity_wadell = 0; ///< (36πV²)^(1/3) / A; NaN when from_vertices
+  /// The surface was closed, consistently oriented and wound inward: its faces were reversed and the
+  /// solid it encloses was characterised (every quantity equals the outward-wound mesh's).
+  bool reoriented = false;
+  /// The surface bounds no solid: only the quantities of the vertices and faces were computed (the
+  /// inertia box and ellipsoid are absent from obbs / ellipsoids, inscribed_sphere is empty).
+  bool from_vertices = false;
+  /// What from_vertices left out, in a fixed order (empty otherwise).
+  std::vector<SkippedQuantity> skipped;
   std::vector<ObbResult> obbs;             ///< options.obb_methods, then those the sources add
   std::vector<EllipsoidResult> ellipsoids; ///< options.ellipsoid_methods, then those the sources add
   std::optional<MethodResult<BoundingSphere>> bounding_sphere;   ///< when requested
@@ -91,16 +129,23 @@ struct FormReport {
   std::optional<MethodResult<OrientationTensor>> orientation_tensor; ///< when requested
   std::vector<FormSourceResult> forms; ///< one per options.dimension_sources, same order
 
-  /// The box / ellipsoid computed by `method`, or nullptr when it was not requested.
+  /// The box / ellipsoid computed by `method`, or nullptr when it was not requested or was skipped.
   [[nodiscard]] const ObbResult* find(ObbMethod method) const;
   [[nodiscard]] const EllipsoidResult* find(EllipsoidMethod method) const;
 };
 
-/// Characterise the form of a closed, outward-oriented particle.
-/// Mass properties and the convex hull are required: their errors propagate. Every other method's
-/// exception is caught and recorded in its result's `error`.
-/// \throw InvalidInputError / TopologyError as mass_properties and convex_hull (empty, non-finite, open
-///        or inward mesh, or a flat point set); InvalidInputError when the volume is not positive.
+/// Characterise the form of a particle: the solid a closed, consistently oriented surface encloses
+/// (reversed first when wound inward, unless options.reorient_inward is false), or, for any other
+/// surface, what its vertices and faces define (unless options.from_vertices is false; see the file
+/// comment). Topology is checked by check_mesh without the self-intersection test.
+/// Mass properties (for a solid) and the convex hull are required: their errors propagate. Every other
+/// method's exception is caught and recorded in its result's `error`.
+/// \throw InvalidInputError on an empty mesh, non-finite coordinates, out-of-range indices or a flat
+///        point set (as convex_hull); for a solid as mass_properties, and when its volume is not
+///        positive; when reorient_inward is false, on an inward surface; when from_vertices is false,
+///        on a closed surface enclosing no volume.
+/// \throw TopologyError when from_vertices is false and the surface is open, has non-manifold edges
+///        or is inconsistently oriented.
 FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options = {});
 
 } // namespace grainshape
