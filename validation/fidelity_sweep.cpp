@@ -1,4 +1,4 @@
-// Simplification fidelity (issue 8; Angelidakis 2021 thesis §3.3, Table 3.3 and figures 3.5–3.8).
+// Simplification fidelity (Angelidakis 2021 thesis §3.3, Table 3.3 and figures 3.5–3.8).
 // Usage: fidelity_sweep OUT_DIR [shared_data_dir] [--quick] [--selection-only] [--real-only]
 // Writes into OUT_DIR:
 //   decimation_accuracy.csv  every decimation policy at several face counts on the ellipsoid 3×2×1

@@ -1,4 +1,4 @@
-// Agreement table of the roughness module against published reference values (issue 5 validation):
+// Agreement table of the roughness module against published reference values :
 // ISO 25178-2 areal parameters of the shared instrument files against Gwyddion 2.62's processing library
 // (gwy_data_field_get_stats, _get_min_max, _get_surface_slope, _get_surface_area; no levelling, no filter)
 // and SurfaceTopography's own tests, SHAPE's published Texture values, and closed forms on synthetic

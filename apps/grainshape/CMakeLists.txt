@@ -8,36 +8,36 @@ set_target_properties(grainshape_cli PROPERTIES OUTPUT_NAME grainshape RUNTIME_O
 target_compile_options(grainshape_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(grainshape_cli PRIVATE grainshape::core grainshape::form CLI11::CLI11 nlohmann_json::nlohmann_json)
-# roughness module (issue 5): the `roughness` subcommand when the module is built.
+# roughness module: the `roughness` subcommand when the module is built.
 if(TARGET grainshape::roughness)
   target_sources(grainshape_cli PRIVATE roughness_command.cpp)
   target_link_libraries(grainshape_cli PRIVATE grainshape::roughness)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_ROUGHNESS)
 endif()
-# clump module (issue 6): the `clump` subcommand when the module is built.
+# clump module: the `clump` subcommand when the module is built.
 if(TARGET grainshape::clump)
   target_sources(grainshape_cli PRIVATE clump_command.cpp)
   target_link_libraries(grainshape_cli PRIVATE grainshape::clump)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_CLUMP)
 endif()
-# export module (issue 7): the `export` subcommand and `convert --to` when the module is built.
+# export module: the `export` subcommand and `convert --to` when the module is built.
 if(TARGET grainshape::export)
   target_sources(grainshape_cli PRIVATE export_command.cpp)
   target_link_libraries(grainshape_cli PRIVATE grainshape::export)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_EXPORT)
 endif()
-# fidelity module (issue 8): the `fidelity` subcommand when the module is built.
+# fidelity module: the `fidelity` subcommand when the module is built.
 if(TARGET grainshape::fidelity)
   target_sources(grainshape_cli PRIVATE fidelity_command.cpp svg_chart.cpp)
   target_link_libraries(grainshape_cli PRIVATE grainshape::fidelity)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_FIDELITY)
 endif()
-# roundness module (issue 4): "curvature" and "roundness" in `characterise`.
+# roundness module: "curvature" and "roundness" in `characterise`.
 if(TARGET grainshape::roundness)
   target_link_libraries(grainshape_cli PRIVATE grainshape::roundness)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_ROUNDNESS)
 endif()
-# imaging module (issue 9): labelled images, tetrahedral meshes and point clouds as inputs (inputs.cpp).
+# imaging module: labelled images, tetrahedral meshes and point clouds as inputs (inputs.cpp).
 if(TARGET grainshape::imaging)
   target_link_libraries(grainshape_cli PRIVATE grainshape::imaging)
   target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_IMAGING)

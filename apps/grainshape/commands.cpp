@@ -12,10 +12,10 @@
 #include "grainshape/core/repair.h"
 #include "grainshape/core/transforms.h"
 #include "grainshape/form/characterise.h"
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
 #include "grainshape/roundness/curvature_io.h"
 #endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
 #include "grainshape/roughness/particle_roughness.h"
 #endif
 
@@ -236,10 +236,10 @@ private:
     entry["from_vertices"] = false;
     add_characterisation(entry, form);
     std::string note = form_summary(form);
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
     if (roundness_ && roundness_->enabled) note += add_roundness(entry, oriented, form);
 #endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
     if (roughness_patch_ > 0) note += add_roughness(entry, oriented);
 #endif
     return note;
@@ -255,20 +255,20 @@ private:
     Json skipped = Json::array();
     for (const SkippedQuantity& s : form.skipped) skipped.push_back(Json{{"quantity", s.quantity}, {"reason", s.reason}});
     const std::string reason = form.skipped.empty() ? std::string() : form.skipped.front().reason;
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
     if (roundness_ && roundness_->enabled) {
       add_roundness(entry, solid, form);
       skipped.push_back(Json{{"quantity", "roundness"}, {"reason", reason}});
     }
 #endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
     if (roughness_patch_ > 0) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
 #endif
     entry["skipped"] = std::move(skipped);
     return ", form from the vertices only (hull V=" + number(form.hull.volume) + ")" + form_summary(form);
   }
 
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
   /// "curvature" and "roundness" (docs/cli.md); each failure becomes {"error": ...} in its key. Returns
   /// the summary-line note.
   std::string add_roundness(Json& entry, const Mesh& mesh, const FormReport& form) {
@@ -418,7 +418,7 @@ private:
     return s.str();
   }
 
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
 public:
   /// Characterised particles also get "roughness": particle_roughness over tiles of radius `patch`.
   void set_roughness(double patch, double cutoff) {
@@ -639,7 +639,7 @@ int run_characterise(const CharacteriseCommandOptions& options) {
   }
 
   InfoReport report(options.info, &co, &options.roundness);
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module (issue 5)
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   report.set_roughness(options.roughness_patch, options.roughness_cutoff);
 #endif
   for (const std::string& path : options.info.files) report.add_file(path);

@@ -1,4 +1,4 @@
-// `grainshape export` and `grainshape convert --to` (issue 7, docs/cli.md): the command line of the
+// `grainshape export` and `grainshape convert --to` (docs/cli.md): the command line of the
 // export module. Reads meshes and clump CSV files, writes one engine file (or the format's file set) for
 // the whole batch, and reports each particle; a particle that cannot be read or written is reported and
 // left out, the others are still written (exit 2 at the end).

@@ -178,7 +178,7 @@ void add_characterisation(Json& particle, const FormReport& r) {
   particle["form"] = std::move(forms);
 }
 
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
 namespace {
 Json stats_json(const CurvatureStats& s) {
   return Json{{"mean", s.mean}, {"min", s.min}, {"p05", s.p05}, {"p50", s.p50}, {"p95", s.p95}, {"max", s.max}};

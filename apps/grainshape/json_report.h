@@ -10,7 +10,7 @@
 #include "grainshape/core/mesh.h"
 #include "grainshape/core/repair.h"
 #include "grainshape/form/characterise.h"
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
 #include "grainshape/roundness/angularity.h"
 #include "grainshape/roundness/curvature.h"
 #include "grainshape/roundness/roundness.h"
@@ -31,7 +31,7 @@ Json vector_json(const Eigen::Vector3d& v);
 /// [[row 0], [row 1], [row 2]]
 Json matrix_rows_json(const Eigen::Matrix3d& m);
 
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module (issue 4)
+#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
 /// "estimator", "mean_H", "mean_K", "total_K", "max_k1", "min_k2", "area", then "H", "K", "k1", "k2" as
 /// {"mean", "min", "p05", "p50", "p95", "max"} (area-weighted).
 Json curvature_json(const CurvatureSummary& s);

@@ -1,4 +1,4 @@
-# grainshape::export — particle and clump files for DEM and FEM codes (issue 7; docs/export.md).
+# grainshape::export — particle and clump files for DEM and FEM codes (docs/export.md).
 # One writer per target code. CGAL (Mesh_3) is confined to src/tetrahedralise_mesh3.cpp, the only
 # Mesh_3 translation unit (~60 s and 3.2 GB to compile).
 find_package(CGAL REQUIRED)

@@ -55,7 +55,7 @@ foreach(case IN LISTS determinism_cases)
       $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case})
   set_tests_properties(cli.${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300)
 endforeach()
-# `grainshape fidelity` (fidelity module, issue 8): its own driver, sharing cli_test.py's helpers.
+# `grainshape fidelity` (fidelity module): its own driver, sharing cli_test.py's helpers.
 if(TARGET grainshape::fidelity)
   foreach(case fidelity_sweep fidelity_select fidelity_errors fidelity_match)
     add_test(NAME cli.${case}

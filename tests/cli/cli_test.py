@@ -764,7 +764,7 @@ def test_roughness_shared_file():
     check(p.stdout == "", f"stdout should be empty with --json: {p.stdout!r}")
     with open(out_json) as f:
         q = json.load(f)["surfaces"][0]["parameters"]
-    # SHAPE's values (issue 5; docs/roughness.md "Reference values reproduced").
+    # SHAPE's values (docs/roughness.md "Reference values reproduced").
     close(q["Sq"], 1.0000e-3, 5e-8, "Sq")
     close(q["Sa"], 7.9532e-4, 5e-9, "Sa")
     close(q["Sku"], 3.0179, 5e-5, "Sku")

@@ -59,7 +59,7 @@ TEST_CASE("Texture_512.csv: SHAPE's and Gwyddion's values", "[roughness][csv]") 
   ArealOptions o;
   o.autocorrelation = false;
   const ArealParameters p = areal_parameters(m, o);
-  // Issue 5 / SHAPE (4-5 digits).
+  // SHAPE (4-5 digits).
   CHECK_THAT(p.Sq, WithinRel(1.0000e-3, 5e-5));
   CHECK_THAT(p.Sa, WithinRel(7.9532e-4, 1e-4));
   CHECK_THAT(p.Sku, WithinRel(3.0179, 5e-5));

@@ -25,7 +25,7 @@ inline ExactCurvature torus_curvature(double R, double r, const Eigen::Vector3d&
   return {0.5 * (1 / r + k_ring), k_ring / r};
 }
 
-/// Ellipsoid x²/a² + y²/b² + z²/c² = 1 at a point p on it (issue 4's formulas).
+/// Ellipsoid x²/a² + y²/b² + z²/c² = 1 at a point p on it (the standard formulas, docs/roundness.md).
 inline ExactCurvature ellipsoid_curvature(double a, double b, double c, const Eigen::Vector3d& p) {
   const double x = p.x(), y = p.y(), z = p.z();
   const double a2 = a * a, b2 = b * b, c2 = c * c;

@@ -3,7 +3,7 @@
 /// What every exporter of the export module shares: units and density (explicit, never assumed), the
 /// frame convention, and the report of what was written.
 ///
-/// Convention (issue 7): each particle or clump is written at its centroid and in its principal frame
+/// Convention: each particle or clump is written at its centroid and in its principal frame
 /// (products of inertia zero, moments ascending along x, y, z), unless ExportOptions::original_pose.
 /// The report gives, per particle, the rigid motion back to where it was:
 ///   x_original = pose.rotation · x_written + pose.translation      (output length units).
