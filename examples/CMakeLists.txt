@@ -1,0 +1,25 @@
+# Small programs a newcomer copies from; ctest builds and runs each (label `examples`) so they never rot.
+# Each writes into the build tree's examples/ folder.
+set(_ex_dir ${CMAKE_CURRENT_SOURCE_DIR})
+function(grainshape_example name)
+  cmake_parse_arguments(E "" "" "LIBS;ARGS;PASS" ${ARGN})
+  add_executable(example_${name} ${name}.cpp)
+  target_link_libraries(example_${name} PRIVATE ${E_LIBS})
+  target_compile_definitions(example_${name} PRIVATE GRAINSHAPE_EXAMPLES_DIR="${_ex_dir}")
+  add_test(NAME example.${name} COMMAND example_${name} ${E_ARGS} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example.${name} PROPERTIES LABELS examples PASS_REGULAR_EXPRESSION "${E_PASS}")
+endfunction()
+
+if(TARGET grainshape::form)
+  grainshape_example(form_indices LIBS grainshape::form PASS "min_volume: S [0-9.e+-]+  I")
+endif()
+if(TARGET grainshape::clump AND TARGET grainshape::export)
+  grainshape_example(clump_to_yade LIBS grainshape::clump grainshape::export PASS "wrote rock_001_yade.txt")
+endif()
+if(TARGET grainshape::roughness)
+  # The written sinusoid's Sq is A/sqrt(2) = 7.071e-07 m within 0.5 %.
+  grainshape_example(roughness_x3p LIBS grainshape::roughness PASS "Sq 7\\.0[4-9][0-9]e-07")
+endif()
+if(TARGET grainshape::imaging AND TARGET grainshape::form)
+  grainshape_example(labelled_image LIBS grainshape::imaging grainshape::form PASS "label 2: [0-9]+ voxels, volume")
+endif()
