@@ -1,4 +1,5 @@
 #include "grainshape/core/checks.h"
+#include "internal/disjoint_set.h"
 
 #include "grainshape/core/mass_properties.h"
 #include "internal/topology.h"
@@ -14,13 +15,7 @@
 namespace grainshape {
 namespace {
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
+using internal::find_root;
 
 // A vertex is non-manifold when its incident faces form more than one edge-connected fan.
 // Union-find over corners (face, vertex): corners of one vertex in faces sharing an edge at it are joined.

@@ -1,4 +1,5 @@
 #include "grainshape/core/repair.h"
+#include "internal/disjoint_set.h"
 
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
@@ -79,13 +80,7 @@ double diagonal(const std::vector<Eigen::Vector3d>& V) {
   return (hi - lo).norm();
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
+using internal::find_root;
 
 // Duplicate every vertex once per extra fan of faces around it, where fans are joined only across
 // manifold edges (exactly two faces). Non-manifold edges and vertices become boundary.

@@ -1,4 +1,5 @@
 #include "internal/topology.h"
+#include "disjoint_set.h"
 
 #include "grainshape/core/exceptions.h"
 
@@ -49,13 +50,7 @@ bool is_closed(const Triangles& F) {
 }
 
 namespace {
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
+using internal::find_root;
 } // namespace
 
 std::vector<int> face_components(const Triangles& F, Eigen::Index num_vertices, int* count) {
