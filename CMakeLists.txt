@@ -78,6 +78,43 @@ if(GRAINSHAPE_BUILD_VALIDATION)
   add_subdirectory(validation)
 endif()
 
+# API reference (optional, not part of ALL): cmake --build build --target docs -> build/docs/html/index.html.
+# Public headers only; \cite keys are rendered as plain text because Doxygen's CITE_BIB_FILES needs
+# bibtex (TeX Live), which the build does not install.
+option(GRAINSHAPE_BUILD_DOCS "Add the 'docs' target (Doxygen API reference) when Doxygen is installed" ${GRAINSHAPE_TOP_LEVEL})
+if(GRAINSHAPE_BUILD_DOCS)
+  find_package(Doxygen)
+  if(DOXYGEN_FOUND)
+    set(_grainshape_doc_inputs "")
+    foreach(m IN LISTS GRAINSHAPE_MODULES)
+      list(APPEND _grainshape_doc_inputs ${PROJECT_SOURCE_DIR}/modules/${m}/include)
+    endforeach()
+    set(DOXYGEN_PROJECT_NAME grainshape)
+    set(DOXYGEN_PROJECT_BRIEF "${PROJECT_DESCRIPTION}")
+    set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
+    set(DOXYGEN_GENERATE_HTML YES)
+    set(DOXYGEN_GENERATE_LATEX NO)
+    set(DOXYGEN_FILE_PATTERNS *.h)
+    set(DOXYGEN_RECURSIVE YES)
+    set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR})
+    set(DOXYGEN_STRIP_FROM_INC_PATH ${_grainshape_doc_inputs})
+    set(DOXYGEN_FULL_PATH_NAMES YES)
+    set(DOXYGEN_EXTRACT_ALL YES)
+    set(DOXYGEN_JAVADOC_AUTOBRIEF NO)
+    set(DOXYGEN_QT_AUTOBRIEF NO)
+    set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+    set(DOXYGEN_WARN_NO_PARAMDOC NO)
+    set(DOXYGEN_WARN_LOGFILE ${PROJECT_BINARY_DIR}/docs/warnings.log)
+    # \cite Key -> "[Key]" (a key of docs/references.bib).
+    set(DOXYGEN_INPUT_FILTER "sed -E 's/\\\\cite[[:space:]]+([A-Za-z0-9_:-]+)/[\\1]/g'")
+    doxygen_add_docs(docs ${_grainshape_doc_inputs}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      COMMENT "API reference (Doxygen) -> ${PROJECT_BINARY_DIR}/docs/html/index.html")
+  else()
+    message(STATUS "grainshape: Doxygen not found; no 'docs' target (apt-get install doxygen)")
+  endif()
+endif()
+
 # Installable package: find_package(grainshape REQUIRED COMPONENTS core ...)
 configure_package_config_file(cmake/grainshapeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/grainshapeConfig.cmake

@@ -2,10 +2,10 @@
 /// \file mercurydpm.h
 /// MercuryDPM multi-particle (clump) data in the layout its clump loader (Drivers/MultiParticle,
 /// ClumpIO.h) reads from a directory per clump:
-///   <dir>/<name>/clump/clump.txt    one pebble per line, `x,y,z,r`
-///   <dir>/<name>/inertia/mass.txt   the mass
-///   <dir>/<name>/inertia/toi.txt    the 3×3 tensor of inertia, three rows `I11,I12,I13`
-///   <dir>/<name>/inertia/pd.txt     the principal directions v1, v2, v3, one per row
+///   \<dir\>/\<name\>/clump/clump.txt    one pebble per line, `x,y,z,r`
+///   \<dir\>/\<name\>/inertia/mass.txt   the mass
+///   \<dir\>/\<name\>/inertia/toi.txt    the 3×3 tensor of inertia, three rows `I11,I12,I13`
+///   \<dir\>/\<name\>/inertia/pd.txt     the principal directions v1, v2, v3, one per row
 /// Written in the principal frame, so toi is diagonal and pd the identity. MercuryDPM parses these
 /// with std::stof (single precision). Not run here: tests check the layout and read it back.
 

@@ -185,6 +185,7 @@ struct MatchResult {
 /// \param originals shapes of the original particles; \param candidates shapes of their simplified
 ///        versions at one fidelity level (normally the same particles, same order; simplification can
 ///        move a particle to another bin). Indices in the result refer to `candidates`.
+/// \param options binning, sample size M, replacement and seed (MatchOptions).
 /// \throw InvalidInputError when originals or candidates is empty, a point is invalid (as shape_bin; the
 ///        message names the list and index), M < 0, or without replacement M > candidates.size().
 MatchResult match_distribution(const std::vector<ShapePoint>& originals, const std::vector<ShapePoint>& candidates,

@@ -28,6 +28,7 @@ struct SurfaceReference {
 /// A quadric follows the particle's own curvature, so a smooth sphere gives zero heights (a plain Gaussian
 /// average would shrink it). Neighbours facing away (normal · normal ≤ 0) are ignored, so thin plates are not
 /// averaged across. Relief of wavelength λ passes with about 1 − exp(−π(αλc/λ)²).
+/// \param mesh the particle's surface (length units); heights are measured at its vertices.
 /// \param cutoff λc (length units): choose it between the relief to be measured and the particle's radius of
 ///        curvature (form and waviness longer than λc go into the reference).
 /// \throw InvalidInputError for an empty or non-finite mesh, cutoff ≤ 0, or a vertex with fewer than 6

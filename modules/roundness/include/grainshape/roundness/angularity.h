@@ -23,7 +23,9 @@ namespace grainshape {
 
 /// Kong & Fonseca 2018 angularity: Σ_j A_j [face_H_j > (1 + tolerance)/R_in] / Σ_j A_j over faces j
 /// (dimensionless, in [0, 1]). `tolerance` plays the role of RoundnessOptions::corner_tolerance.
+/// \param mesh the particle's surface; \param curvature its curvature (compute_curvature), face_H per face of `mesh`.
 /// \param inscribed_radius R_in (length units, > 0).
+/// \param tolerance relative margin above 1/R_in (dimensionless, ≥ 0).
 /// \throw InvalidInputError when R_in ≤ 0, tolerance < 0 or curvature.face_H does not match the faces.
 double kong_fonseca_angularity(const Mesh& mesh, const Curvature& curvature, double inscribed_radius,
                                double tolerance = 0.05);
