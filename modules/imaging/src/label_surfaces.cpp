@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <unordered_map>
 
@@ -126,8 +124,8 @@ private:
     }
     // Smooth: the level c of the indicator blurred by a Gaussian of blur_sigma voxels (of the finest
     // axis), each vertex clamped into the middle 96 % of its edge so that the sign pattern — and with it
-    // the topology and every voxel centre's side — is kept; c by bisection so that the enclosed volume
-    // equals the voxel count's (the volume decreases as c rises). Where the label touches another label
+    // the topology and every voxel centre's side — is kept; c (below) so that the enclosed volume equals
+    // the voxel count's (the volume decreases as c rises). Where the label touches another label
     // (an edge ending in it, or starting at a voxel 26-adjacent to it) the vertex stays at the midpoint:
     // in every tetrahedron with corners of both labels both surfaces are then the zero sets of the
     // linear interpolants of their +-1 indicators, whose sum is <= 0, so the two solids never overlap.

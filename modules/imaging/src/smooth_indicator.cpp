@@ -139,7 +139,6 @@ std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector
   // differences; a term is kept only when its whole stencil lies in the band (free boundary).
   std::vector<Term> terms;
   terms.reserve(static_cast<std::size_t>(6 * M));
-  const Index stride[3] = {1, n[0], n[0] * n[1]};
   auto var_at = [&](Index i, Index j, Index k) -> std::int32_t {
     if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2]) return -1;
     return var[static_cast<std::size_t>(grid.at(i, j, k))];
@@ -185,7 +184,6 @@ std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector
         terms.push_back(t);
       }
   }
-  (void)stride;
 
   // Lipschitz constant of the gradient D^T D: Gershgorin bound max_i sum_t |w_ti| sum_j |w_tj|.
   std::vector<double> row(static_cast<std::size_t>(M), 0.0);
