@@ -13,12 +13,13 @@
 /// Geometry (SurfaceMethod): where on its edge each vertex sits.
 /// - Smooth (default): at the level of the label's indicator blurred by a Gaussian (automatic_blur_sigma)
 ///   at which the enclosed volume equals the voxel count's (marching tetrahedra on a smoothed
-///   indicator with a volume-preserving level), each vertex kept within the middle 96 % of its edge.
+///   indicator with a volume-preserving level), the crossing on each edge from a cubic through the
+///   blurred values along the edge's line, each vertex kept within the middle 96 % of its edge.
 ///   The sign pattern is kept, so every voxel centre of the label is inside the surface and every other
 ///   one outside: the surface stays in the band between them, within half a voxel of the voxel boundary
 ///   along the axes. Where the label touches another label the vertices stay at the edge midpoints, so
 ///   the two surfaces meet there and never cross. On voxelised ellipsoids of 8 voxels' smallest
-///   semi-axis or more the area is within 0.5 % and sphericity within 0.005 (docs/imaging.md,
+///   semi-axis or more the area is within 0.7 % and sphericity within 0.006 (docs/imaging.md,
 ///   validation/image_surfaces).
 /// - ThinPlate: at the zero of a field that is >= 1 at the label's voxel centres and <= -1 at the others
 ///   and otherwise minimises the discrete thin-plate energy (Lempitsky 2010) in a band around the
