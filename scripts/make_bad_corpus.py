@@ -9,6 +9,7 @@ import pathlib
 import random
 import struct
 import sys
+import zlib
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import make_reader_data as readers  # noqa: E402  (glTF, GLB and 3MF builders)
@@ -39,6 +40,18 @@ def binary_stl(triangles, count=None):
             data += struct.pack("<3f", *p)
         data += struct.pack("<H", 0)
     return data
+
+
+def claiming_zip(name, body, size, packed):
+    """A zip archive with one stored entry whose local and central headers claim `size` bytes from
+    `packed` compressed ones (the CRC is the real body's)."""
+    crc = zlib.crc32(body)
+    n = name.encode()
+    z = struct.pack("<IHHHHHIIIHH", 0x04034B50, 20, 0, 0, 0, 0x21, crc, packed, size, len(n), 0) + n + body
+    central = len(z)
+    z += struct.pack("<IHHHHHHIIIHHHHHII", 0x02014B50, 20, 20, 0, 0, 0, 0x21, crc, packed, size, len(n),
+                     0, 0, 0, 0, 0, 0) + n
+    return z + struct.pack("<IHHHHIIH", 0x06054B50, 0, 0, 1, 1, len(z) - central, central, 0)
 
 
 def write(name, content):
@@ -139,6 +152,34 @@ def main():
     write("missing_vertices.3mf", readers.three_mf(no_vertices))
     write("not_a_3mf.3mf", readers.zip_bytes([("readme.txt", "a zip archive, but no 3D model in it\n")]))
     write("not_a_zip.3mf", "solid this is text, not a zip archive\n")
+
+    # Found with the libFuzzer harnesses (fuzz/, docs/core.md "Fuzzing"); they read fine now.
+    # Binary PLY with an element of 2^63 - 1 entries and no properties: the reader looped over them.
+    write("zero_property_element.ply",
+          b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+          b"property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+          b"element pad 9223372036854775807\nend_header\n"
+          + struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<B3i", 3, 0, 1, 2))
+    # XYZ header naming nx and ny but no nz: the reader took the column after ny (past the last value).
+    write("header_without_nz.xyz", "# x y z nx ny\n1 2 3 4 5\n")
+    # Instancing bombs (found by review while writing the harnesses): a few KiB that expand to billions
+    # of vertices. 3MF: a tetrahedron, 1000 x 1000 x 500 times through nested components.
+    tet = readers.mesh_xml(TET_V, TET_F)
+    resources = f'<object id="1" type="model">{tet}</object>'
+    for level, n in ((2, 1000), (3, 1000), (4, 500)):
+        components = "".join(f'<component objectid="{level - 1}"/>' for _ in range(n))
+        resources += f'<object id="{level}" type="model"><components>{components}</components></object>'
+    write("component_bomb.3mf", readers.three_mf(readers.model(resources, '<item objectid="4"/>')))
+    # glTF: 2000 uint8 positions, in 92 primitives of one mesh, instanced by 92 nodes (34 million vertices).
+    positions = b"".join(struct.pack("<3B", i % 7, (i // 7) % 11, i // 77) for i in range(2000))
+    doc = {"asset": {"version": "2.0"}, "buffers": [{"byteLength": len(positions)}],
+           "bufferViews": [{"buffer": 0, "byteLength": len(positions)}],
+           "accessors": [{"bufferView": 0, "componentType": 5121, "count": 2000, "type": "VEC3"}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}] * 92}],
+           "nodes": [{"mesh": 0}] * 92, "scenes": [{"nodes": list(range(92))}], "scene": 0}
+    write("instance_bomb.glb", readers.glb(doc, positions))
+    # A 138-byte zip whose model entry claims 1 GiB (stored): the reader allocated 1 GiB before reading.
+    write("claims_huge_entry.3mf", claiming_zip("3D/3dmodel.model", b"<model/>", 1 << 30, 1 << 30))
 
 
 if __name__ == "__main__":

@@ -60,6 +60,11 @@ TEST_CASE("bad input files are rejected with a one-line message naming file and 
       {"missing_vertices.3mf", "3MF object 1: mesh has triangles but no <vertices>"},
       {"not_a_3mf.3mf", "not a 3MF file: the zip archive has no 3D model part"},
       {"not_a_zip.3mf", "not a 3MF file: not a zip archive"},
+      // Instancing bombs: a few KiB asking for billions of vertices are refused before flattening.
+      {"component_bomb.3mf", "3MF build item 0: the build items expand (through components and repeated items) to "
+                             "4000000000 vertices and triangles, more than the 8 the file stores plus 33554432"},
+      {"claims_huge_entry.3mf", "corrupt zip archive: 3D/3dmodel.model claims 1073741824 compressed bytes, the archive holds 138"},
+      {"instance_bomb.glb", "glTF: nodes[91] brings the mesh instances to 33856000 vertices and indices, more than the 6000 buffer bytes hold plus 33554432"},
       {"does_not_exist.stl", "file not found"},
       {"", "is a directory"},
   };
@@ -85,6 +90,9 @@ TEST_CASE("degenerate but well-formed meshes read fine", "[bad_input]") {
       {"single_triangle.stl", 3, 1},      {"collinear.obj", 3, 1},         {"duplicated_faces.obj", 4, 6},
       {"inverted_orientation.obj", 4, 4}, {"nested_shells.obj", 16, 24},   {"open_mesh.obj", 8, 10},
       {"non_manifold_edge.obj", 5, 3},
+      // Found by fuzzing: a binary element of 2^63 - 1 entries without properties holds no bytes and
+      // is skipped (the reader used to loop over every entry).
+      {"zero_property_element.ply", 3, 1},
   };
   for (const Case& c : cases) {
     INFO(c.file);

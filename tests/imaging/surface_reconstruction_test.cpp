@@ -222,6 +222,14 @@ TEST_CASE("XYZ with extra columns (CloudCompare colours, scalar fields): x y z r
   PointCloudReadOptions none;
   none.xyz_normals = XyzNormals::None;
   CHECK_FALSE(read_point_cloud(dir + "cloudcompare_header.xyz", none).has_normals());
+  // A header naming nx and ny but no nz (tests/data/bad, found writing the XYZ fuzz harness): no normals, the two
+  // columns ignored (the reader used to read past the last value, AddressSanitizer heap overflow).
+  const std::string partial = std::string(GRAINSHAPE_TEST_DATA_DIR) + "/bad/header_without_nz.xyz";
+  const PointCloud no_nz = read_point_cloud(partial);
+  REQUIRE(no_nz.points.rows() == 1);
+  CHECK(no_nz.points(0, 2) == 3.0);
+  CHECK_FALSE(no_nz.has_normals());
+  CHECK_THAT(no_nz.warnings.at(0), StartsWith(partial + ": 1 points with 5 values each: columns 4, 5"));
 }
 
 TEST_CASE("malformed point clouds: IOError naming the file and the line", "[imaging][pointcloud][io]") {

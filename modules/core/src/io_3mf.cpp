@@ -8,6 +8,7 @@
 #include <pugixml.hpp>
 #include <zip.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -24,26 +25,43 @@ constexpr const char* production_namespace = "http://schemas.microsoft.com/3dman
 constexpr std::uint64_t max_deflate_ratio = 1100;
 // Components nest a level or two in real files; deeper nesting is refused (and catches cycles).
 constexpr int max_component_depth = 64;
+// Components and repeated build items may add at most this many vertices and triangles beyond those
+// the file stores: a few KiB of nested components could otherwise ask for billions.
+// (The fuzz build, fuzz/CMakeLists.txt, lowers it so that inputs near the limit stay fast under ASan.)
+#ifndef GRAINSHAPE_MAX_INSTANCED_ELEMENTS
+#define GRAINSHAPE_MAX_INSTANCED_ELEMENTS (std::uint64_t{1} << 25)
+#endif
+constexpr std::uint64_t max_instanced_elements = GRAINSHAPE_MAX_INSTANCED_ELEMENTS;
 
 struct ZipCloser {
   void operator()(zip_t* z) const { zip_discard(z); }
 };
 
-std::string zip_entry(const std::string& path, zip_t* z, zip_int64_t index, const std::string& name) {
+std::string zip_entry(const std::string& path, zip_t* z, zip_int64_t index, const std::string& name, std::uint64_t archive_size) {
   zip_stat_t st;
   zip_stat_init(&st);
   if (zip_stat_index(z, static_cast<zip_uint64_t>(index), 0, &st) != 0 || !(st.valid & ZIP_STAT_SIZE))
     fail(path, "corrupt zip archive: cannot read the size of " + name);
   const std::uint64_t packed = (st.valid & ZIP_STAT_COMP_SIZE) ? st.comp_size : st.size;
+  // The directory's sizes are only claims: a 138-byte archive claiming a 1 GiB entry made us allocate
+  // 1 GiB before the read failed. The packed size must fit in the archive, and
+  // the data is read in pieces, so memory follows the bytes that actually decompress.
+  if (packed > archive_size)
+    fail(path, "corrupt zip archive: " + name + " claims " + std::to_string(packed) + " compressed bytes, the archive holds " +
+                   std::to_string(archive_size));
   if (st.size > packed * max_deflate_ratio + 65536)
     fail(path, "corrupt zip archive: " + name + " claims " + std::to_string(st.size) + " bytes from " +
                    std::to_string(packed) + " compressed");
   std::unique_ptr<zip_file_t, int (*)(zip_file_t*)> f(zip_fopen_index(z, static_cast<zip_uint64_t>(index), 0), &zip_fclose);
   if (!f) fail(path, "cannot open " + name + " in the zip archive: " + zip_strerror(z));
-  std::string data(static_cast<std::size_t>(st.size), '\0');
-  const zip_int64_t got = zip_fread(f.get(), data.data(), st.size);
-  if (got < 0 || static_cast<zip_uint64_t>(got) != st.size)
-    fail(path, name + " is truncated or corrupt in the zip archive");
+  std::string data;
+  char buffer[1 << 16];
+  while (data.size() < st.size) {
+    const zip_int64_t got = zip_fread(f.get(), buffer, std::min<zip_uint64_t>(sizeof buffer, st.size - data.size()));
+    if (got <= 0) break;
+    data.append(buffer, static_cast<std::size_t>(got));
+  }
+  if (data.size() != st.size) fail(path, name + " is truncated or corrupt in the zip archive");
   return data;
 }
 
@@ -59,8 +77,9 @@ struct Object {
   std::vector<double> V;
   std::vector<std::array<std::int64_t, 3>> F;
   std::vector<Component> components;
-  // Triangle count with components expanded, for the size check before flattening.
+  // Triangle and vertex counts with components expanded, for the size check before flattening.
   std::uint64_t expanded = 0;
+  std::uint64_t expanded_vertices = 0;
   int state = 0; // 0 not counted, 1 counting, 2 counted
 };
 
@@ -101,7 +120,7 @@ private:
     std::string target;
     const zip_int64_t rels = zip_name_locate(z.get(), "_rels/.rels", ZIP_FL_NOCASE);
     if (rels >= 0) {
-      const std::string text = zip_entry(path_, z.get(), rels, "_rels/.rels");
+      const std::string text = zip_entry(path_, z.get(), rels, "_rels/.rels", data.size());
       pugi::xml_document doc;
       if (doc.load_buffer(text.data(), text.size()))
         for (pugi::xml_node r = doc.child("Relationships").child("Relationship"); r; r = r.next_sibling("Relationship")) {
@@ -119,7 +138,7 @@ private:
       fail(path_, "not a 3MF file: the zip archive has no 3D model part (" + target +
                       (rels >= 0 ? ", named by _rels/.rels)" : "; no _rels/.rels)"));
     part_ = target;
-    return zip_entry(path_, z.get(), index, target);
+    return zip_entry(path_, z.get(), index, target, data.size());
   }
 
   /// §2.3.1: extensions a consumer must understand are listed by prefix in `requiredextensions`. We
@@ -239,13 +258,16 @@ private:
       fail(path_, "3MF components nest deeper than " + std::to_string(max_component_depth) + " levels");
     o.state = 1;
     std::uint64_t total = o.F.size();
+    std::uint64_t vertices = o.V.size() / 3;
     const std::uint64_t cap = std::numeric_limits<std::uint64_t>::max() / 2;
     for (std::size_t k = 0; k < o.components.size(); ++k) {
       const std::uint64_t c = expanded_triangles(o.components[k].object, "object " + std::to_string(id) + " component " + std::to_string(k), depth + 1);
       total = std::min(cap, total + c);
+      vertices = std::min(cap, vertices + object(o.components[k].object, "").expanded_vertices);
     }
     o.state = 2; // map references stay valid while the map grows
     o.expanded = total;
+    o.expanded_vertices = vertices;
     return total;
   }
 
@@ -269,6 +291,8 @@ private:
   ParticleSet build(pugi::xml_node build) {
     ParticleSet out;
     std::size_t skipped = 0, k = 0;
+    std::uint64_t stored = 0, instanced = 0; // vertices and triangles in the file / of the build items
+    for (const auto& [id, o] : objects_) stored += o.V.size() / 3 + o.F.size();
     for (pugi::xml_node item = build.child("item"); item; item = item.next_sibling("item"), ++k) {
       const std::string where = "build item " + std::to_string(k);
       const auto id = static_cast<std::uint64_t>(index(item, "objectid", where));
@@ -282,6 +306,11 @@ private:
       const std::uint64_t triangles = expanded_triangles(id, where, 0);
       if (triangles > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
         fail(path_, "3MF " + where + " expands to " + std::to_string(triangles) + " triangles, too many for 32-bit indices");
+      instanced += triangles + objects_.at(id).expanded_vertices;
+      if (instanced > stored + max_instanced_elements)
+        fail(path_, "3MF " + where + ": the build items expand (through components and repeated items) to " +
+                        std::to_string(instanced) + " vertices and triangles, more than the " + std::to_string(stored) +
+                        " the file stores plus " + std::to_string(max_instanced_elements) + " (corrupt or hostile file?)");
       RawMesh raw;
       flatten(o, transform(item, where), raw, 0);
       Particle p;

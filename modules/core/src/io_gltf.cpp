@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <deque>
 #include <optional>
 #include <set>
@@ -25,6 +26,13 @@ using Json = nlohmann::json;
 constexpr std::uint32_t glb_magic = 0x46546C67;      // "glTF", §4.4.2
 constexpr std::uint32_t chunk_json = 0x4E4F534A;     // "JSON", §4.4.3.1
 constexpr std::uint32_t chunk_bin = 0x004E4942;      // "BIN\0"
+// Nodes may instance a mesh many times; the instances may add at most this many vertices and triangles
+// beyond what the buffers can hold (a 1 MB GLB could otherwise ask for billions).
+// (The fuzz build, fuzz/CMakeLists.txt, lowers it so that inputs near the limit stay fast under ASan.)
+#ifndef GRAINSHAPE_MAX_INSTANCED_ELEMENTS
+#define GRAINSHAPE_MAX_INSTANCED_ELEMENTS (std::uint64_t{1} << 25)
+#endif
+constexpr std::uint64_t max_instanced_elements = GRAINSHAPE_MAX_INSTANCED_ELEMENTS;
 
 std::uint32_t u32_at(std::string_view d, std::size_t at) {
   std::uint32_t v = 0;
@@ -264,6 +272,8 @@ private:
       view = owned_.back();
       buffers_.push_back(view.substr(0, static_cast<std::size_t>(length)));
     }
+    // Every vertex takes at least 3 bytes (VEC3 of bytes) and every triangle at least one index byte.
+    for (const auto b : buffers_) stored_ += b.size();
   }
 
   // ----------------------------------------------------------------------------------- accessors
@@ -421,8 +431,60 @@ private:
     return t.matrix();
   }
 
+  /// The vertices and indices the triangle primitives of meshes[m] declare (accessor counts only;
+  /// anything malformed counts 0 here and is reported when the mesh is read).
+  std::uint64_t declared_elements(std::uint64_t m) const {
+    const auto count = [&](const Json& index) -> std::uint64_t {
+      const auto accessors = doc_.find("accessors");
+      if (!index.is_number_unsigned() || accessors == doc_.end() || !accessors->is_array()) return 0;
+      const std::uint64_t i = index.get<std::uint64_t>();
+      if (i >= accessors->size() || !(*accessors)[i].is_object()) return 0;
+      const auto c = (*accessors)[i].find("count");
+      return c != (*accessors)[i].end() && c->is_number_unsigned() ? std::min<std::uint64_t>(c->get<std::uint64_t>(), 1ULL << 40) : 0;
+    };
+    const auto meshes = doc_.find("meshes");
+    if (meshes == doc_.end() || !meshes->is_array() || m >= meshes->size() || !(*meshes)[m].is_object()) return 0;
+    const auto prims = (*meshes)[m].find("primitives");
+    if (prims == (*meshes)[m].end() || !prims->is_array()) return 0;
+    std::uint64_t total = 0;
+    for (const Json& prim : *prims) {
+      if (!prim.is_object()) continue;
+      if (const auto mode = prim.find("mode"); mode != prim.end() && mode->is_number_unsigned() && mode->get<std::uint64_t>() < 4)
+        continue;
+      const auto attrs = prim.find("attributes");
+      if (attrs == prim.end() || !attrs->is_object() || !attrs->contains("POSITION")) continue;
+      const std::uint64_t nv = count((*attrs)["POSITION"]);
+      const auto idx = prim.find("indices");
+      total += nv + (idx != prim.end() ? count(*idx) : nv);
+    }
+    return total;
+  }
+
+  /// Nodes may instance a mesh many times: the instances are counted from the accessors' declared
+  /// counts and refused before anything is read when they far exceed what the buffers can hold (every
+  /// vertex takes at least 3 bytes, every index 1).
+  void check_instances(const Json& nodes) const {
+    std::map<std::uint64_t, std::uint64_t> per_mesh;
+    std::uint64_t planned = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const Json& n = nodes[k];
+      if (!n.is_object()) continue;
+      const auto m = n.find("mesh");
+      if (m == n.end() || !m->is_number_unsigned()) continue;
+      const std::uint64_t index = m->get<std::uint64_t>();
+      auto it = per_mesh.find(index);
+      if (it == per_mesh.end()) it = per_mesh.emplace(index, declared_elements(index)).first;
+      planned += it->second;
+      if (planned > stored_ + max_instanced_elements)
+        fail(path_, "glTF: nodes[" + std::to_string(k) + "] brings the mesh instances to " + std::to_string(planned) +
+                        " vertices and indices, more than the " + std::to_string(stored_) +
+                        " buffer bytes hold plus " + std::to_string(max_instanced_elements) + " (corrupt or hostile file?)");
+    }
+  }
+
   ParticleSet walk_scene() {
     const Json& nodes = array("nodes");
+    check_instances(nodes);
     std::vector<std::uint64_t> roots;
     const Json& scenes = array("scenes");
     if (!scenes.empty()) {
@@ -583,6 +645,7 @@ private:
   std::optional<std::string_view> bin_;
   std::deque<std::string> owned_;         ///< decoded data URIs and external files (a deque: views stay valid)
   std::vector<std::string_view> buffers_; ///< one per buffers[] entry, byteLength long
+  std::uint64_t stored_ = 0;              ///< bytes of all buffers
 };
 
 } // namespace

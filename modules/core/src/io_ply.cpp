@@ -377,6 +377,9 @@ RawMesh read_body(const std::string& path, const Header& header, bool keep_norma
         in.end_entry(e);
       }
     } else {
+      // A binary entry without properties holds no bytes: skipping 2^63 of them one by one would hang.
+      // (An ASCII entry takes a line each, so the count is bounded by the file there.)
+      if (e.props.empty() && header.storage != Storage::Ascii) continue;
       for (std::uint64_t k = 0; k < e.count; ++k) {
         in.begin_entry(e, k);
         for (const auto& p : e.props) {

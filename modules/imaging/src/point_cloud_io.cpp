@@ -130,7 +130,9 @@ PointCloud read_xyz(const std::string& path, const PointCloudReadOptions& option
   case XyzNormals::Auto:
     if (!names.empty()) {
       const auto nx = column_of("nx"), ny = column_of("ny"), nz = column_of("nz");
-      if (nx < static_cast<std::ptrdiff_t>(columns) && ny == nx + 1 && nz == nx + 2) normal = nx;
+      // column_of gives `columns` for a missing name: nz must be found too, else "x y z nx ny" would take
+      // the column after ny, past the end of the last point's values.
+      if (nz < static_cast<std::ptrdiff_t>(columns) && ny == nx + 1 && nz == nx + 2) normal = nx;
     } else if (columns == 6) {
       // x y z r g b (CloudCompare's colour export) has the same shape as x y z nx ny nz: integer
       // values above 1 in all three columns are colours, not normals.
