@@ -60,6 +60,7 @@ foreach(m IN LISTS GRAINSHAPE_MODULES)
   endforeach()
 endforeach()
 
+add_subdirectory(modules/support) # private helpers of the modules (not installed)
 foreach(m IN LISTS GRAINSHAPE_ALL_MODULES)
   if(m IN_LIST GRAINSHAPE_MODULES)
     add_subdirectory(modules/${m})

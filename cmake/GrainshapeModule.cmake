@@ -16,7 +16,7 @@ function(grainshape_add_module)
   foreach(d IN LISTS ARG_DEPENDS)
     target_link_libraries(${t} PUBLIC grainshape::${d})
   endforeach()
-  target_link_libraries(${t} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  target_link_libraries(${t} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:grainshape_support>)
   grainshape_sanitize(${t})
   install(TARGETS ${t} EXPORT grainshape_${ARG_NAME}_targets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

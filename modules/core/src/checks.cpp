@@ -1,5 +1,5 @@
 #include "grainshape/core/checks.h"
-#include "internal/disjoint_set.h"
+#include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/mass_properties.h"
 #include "internal/topology.h"

@@ -1,5 +1,5 @@
 #include "grainshape/core/repair.h"
-#include "internal/disjoint_set.h"
+#include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"

@@ -4,6 +4,7 @@
 // seeded on a voxel grid (inside test by ray crossings with signed winding) and refined by
 // Nelder–Mead on the AABB-tree distance. CGAL is used for the LP and the AABB tree only.
 #include "grainshape/form/inscribed_sphere.h"
+#include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/checks.h"
 #include "grainshape/core/convex_hull.h"
@@ -66,13 +67,7 @@ struct Plane {
   double d;          // n·x ≤ d inside
 };
 
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<size_t>(i)] != i) {
-    parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
-    i = parent[static_cast<size_t>(i)];
-  }
-  return i;
-}
+using internal::find_root;
 
 // Hull facets, with the coplanar triangles of each flat face merged (union over shared edges when the
 // unit normals agree and each triangle's far vertex lies on the other's plane, within 1e-12 of the

@@ -1,4 +1,5 @@
 #include "grainshape/imaging/tet_mesh.h"
+#include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
@@ -52,19 +53,7 @@ std::string where(const TetMesh& m, Eigen::Index t) {
   return s;
 }
 
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b); // root = lowest index: deterministic order
-  }
-};
+using ::grainshape::internal::DisjointSets; // root = lowest index: deterministic order
 
 } // namespace
 

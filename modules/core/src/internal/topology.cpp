@@ -1,5 +1,5 @@
 #include "internal/topology.h"
-#include "disjoint_set.h"
+#include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/exceptions.h"
 
