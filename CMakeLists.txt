@@ -118,6 +118,13 @@ if(GRAINSHAPE_BUILD_DOCS)
 endif()
 
 # Installable package: find_package(grainshape REQUIRED COMPONENTS core ...)
+# A static archive carries its private dependencies (CGAL, assimp, zlib, libtiff) into the consumer's link,
+# so the package config must find them; shared libraries resolve them themselves.
+if(BUILD_SHARED_LIBS)
+  set(GRAINSHAPE_STATIC_PACKAGE OFF)
+else()
+  set(GRAINSHAPE_STATIC_PACKAGE ON)
+endif()
 configure_package_config_file(cmake/grainshapeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/grainshapeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grainshape)
