@@ -24,7 +24,7 @@ namespace {
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 // The JSON entry of each particle's provenance (docs/cli.md), from imaging::load_particles' typed one.
-Json info_json(const imaging::ParticleInfo& info) {
+Json info_json(const imaging::ParticleInfo& info, const std::string& name) {
   if (info.image) {
     const imaging::ImageParticleInfo& s = *info.image;
     const imaging::LabelStatistics& st = s.statistics;
@@ -46,7 +46,7 @@ Json info_json(const imaging::ParticleInfo& info) {
   }
   if (info.tet) {
     const imaging::TetParticleInfo& t = *info.tet;
-    return Json{{"body", nullptr}, // replaced by the caller with the particle's name
+    return Json{{"body", name}, // a body's particle is named after it
                 {"element_type", t.element_type},
                 {"tetrahedra", t.tetrahedra},
                 {"tet_volume", t.tet_volume},
@@ -65,6 +65,12 @@ Json info_json(const imaging::ParticleInfo& info) {
               {"rms_distance", c.rms_distance},
               {"mesh_volume", c.mesh_volume}};
 }
+
+// The CLI's InputKind (inputs.h, which builds without the imaging module) mirrors imaging::InputKind.
+static_assert(static_cast<int>(InputKind::Mesh) == static_cast<int>(imaging::InputKind::Mesh) &&
+              static_cast<int>(InputKind::Image) == static_cast<int>(imaging::InputKind::Image) &&
+              static_cast<int>(InputKind::TetMesh) == static_cast<int>(imaging::InputKind::TetMesh) &&
+              static_cast<int>(InputKind::PointCloud) == static_cast<int>(imaging::InputKind::PointCloud));
 
 imaging::LoadParticlesOptions library_options(const InputOptions& o) {
   imaging::LoadParticlesOptions r;
@@ -116,14 +122,11 @@ LoadedInput load_input(const std::string& path, const InputOptions& options) {
   print_read_warnings(in.warnings);
   out.kind = static_cast<InputKind>(in.kind);
   out.particles = std::move(in.particles);
-  static const char* keys[] = {"", "image", "tet_mesh", "point_cloud"};
-  out.info_key = keys[static_cast<int>(in.kind)];
+  out.info_key = in.kind == imaging::InputKind::Mesh ? "" : imaging::to_string(in.kind);
   for (std::size_t i = 0; i < in.info.size(); ++i) {
     isolated.push_back(in.info[i].isolated_vertices_removed);
     if (in.kind == imaging::InputKind::Mesh) continue;
-    Json j = info_json(in.info[i]);
-    if (in.info[i].tet) j["body"] = out.particles[i].name;
-    out.info.push_back(std::move(j));
+    out.info.push_back(info_json(in.info[i], out.particles[i].name));
   }
 #else
   try {

@@ -50,12 +50,12 @@ public:
     m.F.resize(static_cast<Eigen::Index>(faces_.size()), 3);
     for (std::size_t i = 0; i < faces_.size(); ++i)
       for (int a = 0; a < 3; ++a) m.F(static_cast<Eigen::Index>(i), a) = faces_[i][a];
-    m.V.resize(static_cast<Eigen::Index>(verts_.size()), 3);
-    if (surface.method == SurfaceMethod::Staircase || verts_.empty()) {
-      for (std::size_t i = 0; i < verts_.size(); ++i)
+    m.V.resize(static_cast<Eigen::Index>(edge_in_.size()), 3);
+    if (surface.method == SurfaceMethod::Staircase || edge_in_.empty()) {
+      for (std::size_t i = 0; i < edge_in_.size(); ++i)
         for (int a = 0; a < 3; ++a)
           m.V(static_cast<Eigen::Index>(i), a) =
-              image_.origin[a] + (0.5 * static_cast<double>(verts_[i][a])) * image_.voxel_size[a];
+              image_.origin[a] + (0.5 * static_cast<double>(edge_in_[i][a] + edge_out_[i][a])) * image_.voxel_size[a];
       return m;
     }
     place(m, surface);
@@ -105,7 +105,7 @@ private:
     if (!(resolved.blur_sigma > 0))
       resolved.blur_sigma = automatic_blur_sigma(static_cast<std::int64_t>(own), image_.voxel_size);
     auto cell = [&](const I3& p) { return static_cast<std::size_t>(grid.at(p[0] - g0[0], p[1] - g0[1], p[2] - g0[2])); };
-    const std::size_t nv = verts_.size();
+    const std::size_t nv = edge_in_.size();
     auto position = [&](std::size_t i, double t) {
       for (int a = 0; a < 3; ++a) {
         const double x = static_cast<double>(edge_in_[i][a]) +
@@ -131,7 +131,6 @@ private:
     // linear interpolants of their +-1 indicators, whose sum is <= 0, so the two solids never overlap.
     const Eigen::Vector3d sigma = resolved.blur_sigma * (image_.voxel_size.minCoeff() * image_.voxel_size.cwiseInverse());
     const std::vector<double> b = internal::blurred_indicator(grid, sigma);
-    std::vector<double> bin(nv), bout(nv), bbefore(nv), bafter(nv);
     std::vector<std::uint8_t> fixed(nv, 0);
     auto near_other = [&](const I3& p) {
       for (int dz = -1; dz <= 1; ++dz)
@@ -140,18 +139,6 @@ private:
             if (grid.inside[cell({p[0] + dx, p[1] + dy, p[2] + dz})] == 2) return true;
       return false;
     };
-    for (std::size_t i = 0; i < nv; ++i) {
-      bin[i] = b[cell(edge_in_[i])];
-      bout[i] = b[cell(edge_out_[i])];
-      I3 before, after;
-      for (int a = 0; a < 3; ++a) {
-        before[a] = 2 * edge_in_[i][a] - edge_out_[i][a];
-        after[a] = 2 * edge_out_[i][a] - edge_in_[i][a];
-      }
-      bbefore[i] = b[cell(before)];
-      bafter[i] = b[cell(after)];
-      fixed[i] = grid.inside[cell(edge_out_[i])] == 2 || near_other(edge_in_[i]);
-    }
     // The crossing of level c along the edge: the Catmull-Rom cubic through the blurred values at the
     // lattice points before, at, and after the edge's ends (fourth-order accurate where linear
     // interpolation is second-order, and the lattice-locked ripple of linear interpolation across the
@@ -164,7 +151,13 @@ private:
     };
     std::vector<Cubic> cubic(nv);
     for (std::size_t i = 0; i < nv; ++i) {
-      const double f0 = bbefore[i], f1 = bin[i], f2 = bout[i], f3 = bafter[i];
+      fixed[i] = grid.inside[cell(edge_out_[i])] == 2 || near_other(edge_in_[i]);
+      I3 before, after;
+      for (int a = 0; a < 3; ++a) {
+        before[a] = 2 * edge_in_[i][a] - edge_out_[i][a];
+        after[a] = 2 * edge_out_[i][a] - edge_in_[i][a];
+      }
+      const double f0 = b[cell(before)], f1 = b[cell(edge_in_[i])], f2 = b[cell(edge_out_[i])], f3 = b[cell(after)];
       Cubic& q = cubic[i];
       q.f1 = f1;
       q.slope = f1 - f2;
@@ -294,9 +287,8 @@ private:
     const I3 d = mid(e);
     std::int64_t key = 0;
     for (int a = 2; a >= 0; --a) key = key * ext_[a] + (d[a] - 2 * (lo_[a] - 1));
-    auto [it, added] = index_.try_emplace(key, static_cast<int>(verts_.size()));
+    auto [it, added] = index_.try_emplace(key, static_cast<int>(edge_in_.size()));
     if (added) {
-      verts_.push_back(d);
       edge_in_.push_back(e.in);
       edge_out_.push_back(e.out);
     }
@@ -308,7 +300,7 @@ private:
   std::uint32_t label_, background_;
   I3 lo_, hi_, ext_{};
   std::unordered_map<std::int64_t, int> index_;
-  std::vector<I3> verts_, edge_in_, edge_out_;
+  std::vector<I3> edge_in_, edge_out_; // per vertex: its edge's inside and outside lattice point
   std::vector<std::array<int, 3>> faces_;
 };
 

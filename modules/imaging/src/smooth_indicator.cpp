@@ -29,14 +29,14 @@ std::vector<double> gaussian_taps(double sigma) {
   return w;
 }
 
-/// Separable convolution along `axis` with zero values beyond the grid.
-void convolve_axis(std::vector<double>& f, const std::array<Index, 3>& n, int axis, const std::vector<double>& taps) {
-  if (taps.size() == 1) return;
-  const Index r = static_cast<Index>(taps.size() / 2);
+/// Applies `op(line)` to every grid line along `axis`: the line's values are copied out, `op` rewrites
+/// them in place, and they are copied back.
+template <class T, class Op>
+void for_each_line(std::vector<T>& f, const std::array<Index, 3>& n, int axis, Op&& op) {
   const Index stride = axis == 0 ? 1 : axis == 1 ? n[0] : n[0] * n[1];
   const Index len = n[axis];
-  std::vector<double> line(static_cast<std::size_t>(len)), out(static_cast<std::size_t>(len));
   const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+  std::vector<T> line(static_cast<std::size_t>(len));
   for (Index v = 0; v < n[a2]; ++v)
     for (Index u = 0; u < n[a1]; ++u) {
       std::array<Index, 3> p{0, 0, 0};
@@ -44,38 +44,43 @@ void convolve_axis(std::vector<double>& f, const std::array<Index, 3>& n, int ax
       p[a2] = v;
       const Index base = p[0] + n[0] * (p[1] + n[1] * p[2]);
       for (Index s = 0; s < len; ++s) line[static_cast<std::size_t>(s)] = f[static_cast<std::size_t>(base + s * stride)];
-      for (Index s = 0; s < len; ++s) {
-        double acc = 0;
-        const Index t0 = std::max<Index>(-r, -s), t1 = std::min<Index>(r, len - 1 - s);
-        for (Index t = t0; t <= t1; ++t) acc += taps[static_cast<std::size_t>(t + r)] * line[static_cast<std::size_t>(s + t)];
-        out[static_cast<std::size_t>(s)] = acc;
-      }
-      for (Index s = 0; s < len; ++s) f[static_cast<std::size_t>(base + s * stride)] = out[static_cast<std::size_t>(s)];
+      op(line);
+      for (Index s = 0; s < len; ++s) f[static_cast<std::size_t>(base + s * stride)] = line[static_cast<std::size_t>(s)];
     }
+}
+
+/// Separable convolution along `axis` with zero values beyond the grid.
+void convolve_axis(std::vector<double>& f, const std::array<Index, 3>& n, int axis, const std::vector<double>& taps) {
+  if (taps.size() == 1) return;
+  const Index r = static_cast<Index>(taps.size() / 2);
+  std::vector<double> out(static_cast<std::size_t>(n[axis]));
+  for_each_line(f, n, axis, [&](std::vector<double>& line) {
+    const Index len = static_cast<Index>(line.size());
+    for (Index s = 0; s < len; ++s) {
+      double acc = 0;
+      const Index t0 = std::max<Index>(-r, -s), t1 = std::min<Index>(r, len - 1 - s);
+      for (Index t = t0; t <= t1; ++t) acc += taps[static_cast<std::size_t>(t + r)] * line[static_cast<std::size_t>(s + t)];
+      out[static_cast<std::size_t>(s)] = acc;
+    }
+    line.swap(out);
+  });
 }
 
 /// Chebyshev dilation of a 0/1 mask by r steps along each axis (separable running maximum).
 void dilate(std::vector<std::uint8_t>& m, const std::array<Index, 3>& n, int r) {
   if (r <= 0) return;
   for (int axis = 0; axis < 3; ++axis) {
-    const Index stride = axis == 0 ? 1 : axis == 1 ? n[0] : n[0] * n[1];
-    const Index len = n[axis];
-    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-    std::vector<std::uint8_t> line(static_cast<std::size_t>(len));
-    for (Index v = 0; v < n[a2]; ++v)
-      for (Index u = 0; u < n[a1]; ++u) {
-        std::array<Index, 3> p{0, 0, 0};
-        p[a1] = u;
-        p[a2] = v;
-        const Index base = p[0] + n[0] * (p[1] + n[1] * p[2]);
-        for (Index s = 0; s < len; ++s) line[static_cast<std::size_t>(s)] = m[static_cast<std::size_t>(base + s * stride)];
-        for (Index s = 0; s < len; ++s) {
-          std::uint8_t any = 0;
-          for (Index t = std::max<Index>(0, s - r); t <= std::min<Index>(len - 1, s + r) && !any; ++t)
-            any = line[static_cast<std::size_t>(t)];
-          m[static_cast<std::size_t>(base + s * stride)] = any;
-        }
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(n[axis]));
+    for_each_line(m, n, axis, [&](std::vector<std::uint8_t>& line) {
+      const Index len = static_cast<Index>(line.size());
+      for (Index s = 0; s < len; ++s) {
+        std::uint8_t any = 0;
+        for (Index t = std::max<Index>(0, s - r); t <= std::min<Index>(len - 1, s + r) && !any; ++t)
+          any = line[static_cast<std::size_t>(t)];
+        out[static_cast<std::size_t>(s)] = any;
       }
+      line.swap(out);
+    });
   }
 }
 
@@ -88,8 +93,7 @@ std::vector<double> blurred_indicator(const BinaryGrid& grid, const Eigen::Vecto
   return f;
 }
 
-std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector3d& h, const SmoothSurfaceOptions& options,
-                                     FieldSolveInfo* info) {
+std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector3d& h, const SmoothSurfaceOptions& options) {
   const auto& n = grid.n;
   const Index N = grid.size();
   const double hmin = h.minCoeff();
@@ -224,17 +228,14 @@ std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector
   }
   y = x;
   double tk = 1;
-  int it = 0;
-  double change = 0;
-  for (; it < options.max_iterations; ++it) {
+  for (int it = 0; it < options.max_iterations; ++it) {
     std::fill(g.begin(), g.end(), 0.0);
     for (const Term& t : terms) {
       double r = 0;
       for (int q = 0; q < t.count; ++q) r += t.w[static_cast<std::size_t>(q)] * y[static_cast<std::size_t>(t.idx[static_cast<std::size_t>(q)])];
       for (int q = 0; q < t.count; ++q) g[static_cast<std::size_t>(t.idx[static_cast<std::size_t>(q)])] += t.w[static_cast<std::size_t>(q)] * r;
     }
-    change = 0;
-    double restart = 0;
+    double change = 0, restart = 0;
     for (Index v = 0; v < M; ++v) {
       const std::size_t u = static_cast<std::size_t>(v);
       double z = y[u] - g[u] / L;
@@ -251,13 +252,9 @@ std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector
       y[u] = xn[u] + beta * (xn[u] - x[u]);
       x[u] = xn[u];
     }
-    if (change < options.tolerance) {
-      ++it;
-      break;
-    }
+    if (change < options.tolerance) break;
   }
   for (Index v = 0; v < M; ++v) f[static_cast<std::size_t>(point[static_cast<std::size_t>(v)])] = x[static_cast<std::size_t>(v)];
-  if (info) *info = FieldSolveInfo{M, it, change};
   return f;
 }
 

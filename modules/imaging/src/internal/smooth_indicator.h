@@ -21,13 +21,6 @@ struct BinaryGrid {
   [[nodiscard]] std::int64_t at(std::int64_t i, std::int64_t j, std::int64_t k) const { return i + n[0] * (j + n[1] * k); }
 };
 
-/// Statistics of one field solve (for tests and the validation charts).
-struct FieldSolveInfo {
-  std::int64_t band_points = 0; ///< unknowns of the constrained problem
-  int iterations = 0;           ///< accelerated projected-gradient iterations run
-  double change = 0;            ///< largest update of the last iteration, in units of the margin
-};
-
 /// The ThinPlate field (label_surfaces.h): f > 0 exactly at inside points and f < 0 exactly at the
 /// others (the sign pattern of the set is kept, so marching tetrahedra on f has the staircase's
 /// topology), minimising the discrete thin-plate energy sum |Hess f|^2 over a band of `band` lattice
@@ -38,8 +31,7 @@ struct FieldSolveInfo {
 /// label (a point of kind 1 and one of kind 2 are 26-neighbours), f is fixed to +1 and -1 at both, so
 /// touching labels' surfaces meet at the edge midpoints and never cross. Points outside the band are set
 /// to +-(large) by sign. Deterministic (sequential, fixed order).
-std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector3d& h, const SmoothSurfaceOptions& options,
-                                     FieldSolveInfo* info = nullptr);
+std::vector<double> smooth_indicator(const BinaryGrid& grid, const Eigen::Vector3d& h, const SmoothSurfaceOptions& options);
 
 /// The Gaussian-blurred indicator of `grid` (sigma in voxels along each axis, truncated at 3 sigma, zero
 /// beyond the grid), values in [0, 1].
