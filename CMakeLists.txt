@@ -20,8 +20,11 @@ option(GRAINSHAPE_BUILD_APPS "Build the grainshape command-line tool" ${GRAINSHA
 option(GRAINSHAPE_BUILD_VALIDATION "Build the validation/benchmark programs" ${GRAINSHAPE_TOP_LEVEL})
 option(GRAINSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRAINSHAPE_USE_CCACHE "Use ccache when it is installed" ON)
-set(GRAINSHAPE_ALL_MODULES core form roundness roughness clump export imaging fidelity)
-set(GRAINSHAPE_MODULES "${GRAINSHAPE_ALL_MODULES}" CACHE STRING "Modules to build (;-separated subset of: ${GRAINSHAPE_ALL_MODULES})")
+set(GRAINSHAPE_ALL_MODULES core form roundness roughness clump export imaging fidelity analysis)
+set(GRAINSHAPE_MODULES "all" CACHE STRING "Modules to build: all, or a ;-separated subset of: ${GRAINSHAPE_ALL_MODULES}")
+if(GRAINSHAPE_MODULES STREQUAL "all")
+  set(GRAINSHAPE_MODULES ${GRAINSHAPE_ALL_MODULES})
+endif()
 
 if(GRAINSHAPE_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(GRAINSHAPE_CCACHE ccache)
@@ -39,7 +42,9 @@ include(GrainshapeModule)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# Module dependency graph: each entry lists the modules a module needs.
+# Module dependency graph, declared here only: each entry lists the modules a module needs.
+# grainshape_add_module links them, the subset check below reads them, and the installed package config
+# is generated from them (GRAINSHAPE_PACKAGE_DEPS).
 set(GRAINSHAPE_DEPS_core "")
 set(GRAINSHAPE_DEPS_form core)
 set(GRAINSHAPE_DEPS_roughness core)
@@ -48,6 +53,11 @@ set(GRAINSHAPE_DEPS_roundness core form)
 set(GRAINSHAPE_DEPS_export core form clump)
 set(GRAINSHAPE_DEPS_imaging core)
 set(GRAINSHAPE_DEPS_fidelity core form clump roundness)
+set(GRAINSHAPE_DEPS_analysis core form roundness roughness)
+set(GRAINSHAPE_PACKAGE_DEPS "")
+foreach(m IN LISTS GRAINSHAPE_ALL_MODULES)
+  string(APPEND GRAINSHAPE_PACKAGE_DEPS "set(_grainshape_deps_${m} \"${GRAINSHAPE_DEPS_${m}}\")\n")
+endforeach()
 
 foreach(m IN LISTS GRAINSHAPE_MODULES)
   if(NOT m IN_LIST GRAINSHAPE_ALL_MODULES)
@@ -67,10 +77,12 @@ foreach(m IN LISTS GRAINSHAPE_ALL_MODULES)
   endif()
 endforeach()
 
-if(GRAINSHAPE_BUILD_APPS AND "form" IN_LIST GRAINSHAPE_MODULES)
+set(_grainshape_missing_for_apps ${GRAINSHAPE_ALL_MODULES})
+list(REMOVE_ITEM _grainshape_missing_for_apps ${GRAINSHAPE_MODULES})
+if(GRAINSHAPE_BUILD_APPS AND NOT _grainshape_missing_for_apps)
   add_subdirectory(apps/grainshape)
 elseif(GRAINSHAPE_BUILD_APPS)
-  message(STATUS "grainshape: the command-line tool needs the form module; not built with GRAINSHAPE_MODULES=${GRAINSHAPE_MODULES}")
+  message(STATUS "grainshape: the command-line tool needs every module; not built without ${_grainshape_missing_for_apps}")
 endif()
 if(BUILD_TESTING AND GRAINSHAPE_TOP_LEVEL)
   add_subdirectory(tests)

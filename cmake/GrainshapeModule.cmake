@@ -1,7 +1,11 @@
-# grainshape_add_module(NAME <m> SOURCES ... [DEPENDS <modules>] [PRIVATE_LIBS <targets>])
-# Creates grainshape_<m>, its ALIAS grainshape::<m>, and its install/export set.
+# grainshape_add_module(NAME <m> SOURCES ... [PUBLIC_LIBS <targets>] [PRIVATE_LIBS <targets>])
+# Creates grainshape_<m>, its ALIAS grainshape::<m>, and its install/export set. It links the modules
+# GRAINSHAPE_DEPS_<m> (the top-level CMakeLists.txt) lists, publicly.
 function(grainshape_add_module)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  if(NOT DEFINED GRAINSHAPE_DEPS_${ARG_NAME})
+    message(FATAL_ERROR "grainshape_add_module: no GRAINSHAPE_DEPS_${ARG_NAME} in the top-level CMakeLists.txt")
+  endif()
   set(t grainshape_${ARG_NAME})
   add_library(${t} ${ARG_SOURCES})
   add_library(grainshape::${ARG_NAME} ALIAS ${t})
@@ -13,7 +17,7 @@ function(grainshape_add_module)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
-  foreach(d IN LISTS ARG_DEPENDS)
+  foreach(d IN LISTS GRAINSHAPE_DEPS_${ARG_NAME})
     target_link_libraries(${t} PUBLIC grainshape::${d})
   endforeach()
   target_link_libraries(${t} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:grainshape_support>)

@@ -33,7 +33,7 @@ if(TARGET grainshape::core)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 endif()
 
-foreach(m form roughness clump roundness export imaging fidelity)
+foreach(m form roughness clump roundness export imaging fidelity analysis)
   if(TARGET grainshape::${m})
     add_subdirectory(${m})
   endif()

@@ -11,13 +11,9 @@
 #include "grainshape/core/remove_unreferenced.h"
 #include "grainshape/core/repair.h"
 #include "grainshape/core/transforms.h"
+#include "grainshape/analysis/analyse_particle.h"
 #include "grainshape/form/characterise.h"
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
 #include "grainshape/roundness/curvature_io.h"
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
-#include "grainshape/roughness/particle_roughness.h"
-#endif
 
 #include <algorithm>
 #include <cctype>
@@ -67,8 +63,6 @@ namespace {
 
 void report_error(const std::string& message) { std::cerr << "grainshape: " << message << '\n'; }
 
-std::string label(const Particle& p) { return p.name.empty() ? p.source : p.source + " [" + p.name + "]"; }
-
 std::string number(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -78,42 +72,63 @@ std::string number(double x) {
 /// The dump never throws on invalid UTF-8 in file or group names: such bytes become U+FFFD.
 std::string dump(const Json& j) { return j.dump(2, ' ', false, Json::error_handler_t::replace); }
 
+/// Runs the library's particle pipeline (analysis/analyse_particle.h) on every particle of every input
+/// and renders the results: the JSON document (docs/cli.md), one summary line per particle on stderr,
+/// warnings, and the per-vertex curvature files.
 class InfoReport {
 public:
   /// With `characterise`, every particle with a positive enclosed volume is also characterised.
-  /// With `roundness` (and the roundness module built), characterised particles also get "curvature"
-  /// and "roundness".
+  /// With `roundness`, characterised particles also get "curvature" and "roundness".
   explicit InfoReport(const InfoOptions& options, const CharacteriseOptions* characterise = nullptr,
                       const RoundnessCommandOptions* roundness = nullptr)
-      : options_(options), characterise_(characterise), roundness_(roundness) {
-    check_options_.self_intersections = options.self_intersections;
-    mass_options_.arithmetic = options.exact ? Arithmetic::Exact : Arithmetic::Double;
-    mass_options_.density = options.density;
+      : options_(options), roundness_(roundness) {
+    analysis_.check.self_intersections = options.self_intersections;
+    analysis_.mass.arithmetic = options.exact ? Arithmetic::Exact : Arithmetic::Double;
+    analysis_.mass.density = options.density;
+    analysis_.strict = options.strict;
+    if (characterise) analysis_.form = *characterise;
+    analysis_.roundness.enabled = characterise && roundness && roundness->enabled;
+    if (analysis_.roundness.enabled) {
+      analysis_.roundness.curvature.estimator = curvature_estimator_from_string(roundness->estimator);
+      analysis_.roundness.angularity.ellipsoid.method = ellipsoid_method_from_string(roundness->angularity_ellipsoid);
+      analysis_.keep_surface = !roundness->curvature_out.empty();
+    }
     doc_["grainshape_version"] = version();
     doc_["particles"] = Json::array();
     doc_["errors"] = Json::array();
+  }
+
+  /// Characterised particles also get "roughness": particle_roughness over tiles of radius `patch`.
+  void set_roughness(double patch, double cutoff) {
+    if (!(patch > 0)) return;
+    roughness::ParticleRoughnessOptions ro;
+    ro.patch_radius = patch;
+    ro.cutoff = cutoff > 0 ? cutoff : patch;
+    analysis_.roughness = ro;
   }
 
   void add_file(const std::string& path) {
     LoadedInput input; // images, tetrahedral meshes and point clouds carry a per-particle info entry
     try {
       InputOptions in = options_.input;
-      in.drop_isolated_vertices = false; // reported by the checks; add_particle analyses the surface without them
+      in.drop_isolated_vertices = false; // reported by the checks; the pipeline analyses the surface without them
       input = load_input(path, in);
     } catch (const std::exception& e) {
       fail_source(path, with_source(path, e.what()));
       return;
     }
     for (std::size_t i = 0; i < input.particles.size(); ++i) {
-      Particle& p = input.particles[i];
-      const std::size_t before = doc_["particles"].size();
+      const Particle& p = input.particles[i];
+      std::vector<ParticleAnalysis> results;
       if (options_.repair)
-        add_repaired(p);
+        results = analyse_repaired(p, analysis_);
       else
-        add_particle(p, nullptr);
-      if (i < input.info.size())
-        for (std::size_t j = before; j < doc_["particles"].size(); ++j)
-          doc_["particles"][j][input.info_key] = input.info[i];
+        results.push_back(analyse_particle(p, analysis_));
+      for (ParticleAnalysis& a : results) {
+        Json entry = render(a);
+        if (i < input.info.size()) entry[input.info_key] = input.info[i];
+        doc_["particles"].push_back(std::move(entry));
+      }
     }
   }
 
@@ -127,127 +142,64 @@ private:
     failed_ = true;
   }
 
-  void add_repaired(const Particle& p) {
-    RepairResult repaired;
-    try {
-      repaired = repair(p.mesh, repair_options_);
-      if (repaired.meshes.empty())
-        throw TopologyError("repair left no component (" + std::to_string(repaired.report.dropped_components) +
-                            " dropped as debris)");
-    } catch (const std::exception& e) {
-      // Report what the unrepaired particle looks like, so that the error can be understood.
-      Json entry;
-      add_identity(entry, p);
-      add_checks(entry, check_mesh(p.mesh, check_options_));
-      if (!repaired.report.log.empty() || repaired.report.components > 0)
-        entry["repair"] = repair_json(repaired.report);
-      fail_particle(entry, p, e.what());
-      return;
-    }
-    const Json report = repair_json(repaired.report);
-    const std::size_t n = repaired.meshes.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      Particle component{p.source, p.name, std::move(repaired.meshes[k])};
-      if (n > 1) component.name = (p.name.empty() ? "" : p.name + " ") + "component " + std::to_string(k + 1);
-      add_particle(component, &report);
-    }
-  }
-
-  void add_particle(const Particle& p, const Json* repair_report) {
+  /// One particle's JSON object (keys in the order of docs/cli.md); prints its warnings, summary line or
+  /// error, and writes its curvature file.
+  Json render(const ParticleAnalysis& a) {
     Json entry;
-    add_identity(entry, p);
-    try {
-      const MeshCheck check = check_mesh(p.mesh, check_options_);
-      add_checks(entry, check);
-      // Vertices in no face are counted (isolated_vertices) but are not part of the solid: a stray one
-      // would enter the hull, the boxes and the volume's rounding threshold.
-      Mesh surface_only;
-      if (check.isolated_vertices > 0) {
-        surface_only = p.mesh;
-        remove_unreferenced(surface_only);
-      }
-      const Mesh& solid = check.isolated_vertices > 0 ? surface_only : p.mesh;
-      std::optional<MassProperties> mp;
-      std::optional<ConvexHull> hull;
-      std::string form_note;
-      const bool strict = options_.strict;
-      // A closed, consistently oriented surface wound inward still bounds one solid: that of its reversal
-      // (docs/form.md, "Surfaces that bound no solid as given").
-      const bool inward = check.is_integrable() && check.signed_volume < 0;
-      if (characterise_ && check.finite && check.indices_valid && (check.outward || !strict)) {
-        CharacteriseOptions co = *characterise_;
-        co.mass = mass_options_;
-        co.reorient_inward = co.from_vertices = true;
-        std::optional<FormReport> form;
-        if (check.is_integrable()) {
-          form = characterise(solid, co); // a solid: its errors are the particle's
-        } else {
-          try {
-            form = characterise(solid, co);
-          } catch (const std::exception& e) {
-            // Too few or coplanar vertices: nothing is defined, which is not an error of the run.
-            entry["form_error"] = e.what();
-            form_note = std::string(", form not characterised (") + e.what() + ")";
-          }
-        }
-        if (form && form->from_vertices)
-          form_note = add_vertex_form(entry, solid, *form);
-        else if (form)
-          form_note = add_solid_form(entry, p, check, solid, *form, mp, hull);
-      } else if (check.is_integrable()) {
-        const bool reorient = inward && !strict;
-        mp = mass_properties(reorient ? with_faces_reversed(solid) : solid, mass_options_);
-        if (reorient) warn_reoriented(p, check);
-        entry["reoriented"] = reorient;
-        add_mass_properties(entry, *mp);
-        hull = convex_hull(solid);
-        add_convex_hull(entry, *hull, mp->volume);
-        if (characterise_) form_note = ", form not characterised (the enclosed volume is not positive; --strict)";
-      }
-      if (repair_report) entry["repair"] = *repair_report;
-      std::cerr << summary(p, check, mp, hull, repair_report) << form_note << '\n';
-      doc_["particles"].push_back(std::move(entry));
-    } catch (const std::exception& e) {
-      if (repair_report && !entry.contains("repair")) entry["repair"] = *repair_report;
-      fail_particle(entry, p, e.what());
+    entry["source"] = a.source;
+    entry["name"] = a.name;
+    if (a.check) add_checks(entry, *a.check);
+    std::string note;
+    if (a.check && a.reoriented && (a.mass || a.form)) warn_reoriented(a);
+    if (a.form && a.form->from_vertices) {
+      note = add_vertex_form(entry, a);
+    } else if (a.form) {
+      note = add_solid_form(entry, a);
+    } else if (!a.form_error.empty()) {
+      entry["form_error"] = a.form_error;
+      note = ", form not characterised (" + a.form_error + ")";
+    } else if (a.mass) {
+      entry["reoriented"] = a.reoriented;
+      add_mass_properties(entry, *a.mass);
+      if (a.hull) add_convex_hull(entry, *a.hull, a.mass->volume);
+      if (analysis_.form) note = ", form not characterised (the enclosed volume is not positive; --strict)";
     }
+    if (a.repair) entry["repair"] = repair_json(*a.repair);
+    if (!a.ok()) {
+      const std::string message = with_source(a.label(), a.error);
+      entry["error"] = message;
+      fail_source(a.source, message);
+    } else {
+      std::cerr << summary(a, entry) << note << '\n';
+    }
+    return entry;
   }
 
-  static void warn_reoriented(const Particle& p, const MeshCheck& check) {
-    std::cerr << "grainshape: warning: " << label(p) << ": closed surface wound inward (signed volume "
-              << number(check.signed_volume)
+  static void warn_reoriented(const ParticleAnalysis& a) {
+    std::cerr << "grainshape: warning: " << a.label() << ": closed surface wound inward (signed volume "
+              << number(a.check->signed_volume)
               << "): measured as the solid it encloses, faces reversed (--strict refuses)\n";
   }
 
   /// A closed surface's form (reversed first when wound inward): the mass-property keys, the hull, then
   /// characterise's keys, roundness and roughness. Returns the summary-line note.
-  std::string add_solid_form(Json& entry, const Particle& p, const MeshCheck& check, const Mesh& solid,
-                             const FormReport& form, std::optional<MassProperties>& mp,
-                             std::optional<ConvexHull>& hull) {
-    if (form.reoriented) warn_reoriented(p, check);
-    // Curvature and roughness need the outward normals, so they see the reversed faces too.
-    const Mesh reversed = form.reoriented ? with_faces_reversed(solid) : Mesh{};
-    const Mesh& oriented = form.reoriented ? reversed : solid;
-    mp = form.mass;
-    hull = form.hull;
+  std::string add_solid_form(Json& entry, const ParticleAnalysis& a) {
+    const FormReport& form = *a.form;
     entry["reoriented"] = form.reoriented;
-    add_mass_properties(entry, *mp);
-    add_convex_hull(entry, *hull, mp->volume);
+    add_mass_properties(entry, form.mass);
+    add_convex_hull(entry, form.hull, form.mass.volume);
     entry["from_vertices"] = false;
     add_characterisation(entry, form);
     std::string note = form_summary(form);
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
-    if (roundness_ && roundness_->enabled) note += add_roundness(entry, oriented, form);
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
-    if (roughness_patch_ > 0) note += add_roughness(entry, oriented);
-#endif
+    if (a.roundness) note += add_roundness(entry, a);
+    if (a.roughness) note += add_roughness(entry, *a.roughness);
     return note;
   }
 
   /// A surface that bounds no solid: the hull of its vertices and what characterise computed from the
   /// vertices and faces, "skipped" listing the rest (docs/cli.md). Returns the summary-line note.
-  std::string add_vertex_form(Json& entry, const Mesh& solid, const FormReport& form) {
+  std::string add_vertex_form(Json& entry, const ParticleAnalysis& a) {
+    const FormReport& form = *a.form;
     entry["from_vertices"] = true;
     entry["hull_volume"] = form.hull.volume;
     entry["hull_area"] = form.hull.surface_area;
@@ -255,38 +207,27 @@ private:
     Json skipped = Json::array();
     for (const SkippedQuantity& s : form.skipped) skipped.push_back(Json{{"quantity", s.quantity}, {"reason", s.reason}});
     const std::string reason = form.skipped.empty() ? std::string() : form.skipped.front().reason;
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
-    if (roundness_ && roundness_->enabled) {
-      add_roundness(entry, solid, form);
+    if (a.roundness) {
+      add_roundness(entry, a);
       skipped.push_back(Json{{"quantity", "roundness"}, {"reason", reason}});
     }
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
-    if (roughness_patch_ > 0) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
-#endif
+    if (analysis_.roughness) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
     entry["skipped"] = std::move(skipped);
     return ", form from the vertices only (hull V=" + number(form.hull.volume) + ")" + form_summary(form);
   }
 
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
-  /// "curvature" and "roundness" (docs/cli.md); each failure becomes {"error": ...} in its key. Returns
-  /// the summary-line note.
-  std::string add_roundness(Json& entry, const Mesh& mesh, const FormReport& form) {
-    const RoundnessCommandOptions& ro = *roundness_;
-    std::string note;
-    std::optional<Curvature> curvature;
-    try {
-      CurvatureOptions co;
-      co.estimator = curvature_estimator_from_string(ro.estimator);
-      curvature = compute_curvature(mesh, co);
-      entry["curvature"] = curvature_json(summarise(*curvature));
-    } catch (const std::exception& e) {
-      entry["curvature"] = Json{{"error", e.what()}};
+  /// "curvature" and "roundness" (docs/cli.md); each failure is {"error": ...} in its key. Returns the
+  /// summary-line note.
+  std::string add_roundness(Json& entry, const ParticleAnalysis& a) {
+    const RoundnessAnalysis& ra = *a.roundness;
+    if (!ra.curvature.ok()) {
+      entry["curvature"] = Json{{"error", ra.curvature.error}};
       return ", curvature failed (see the JSON)";
     }
-    if (!ro.curvature_out.empty()) {
+    entry["curvature"] = curvature_json(ra.summary);
+    if (!roundness_->curvature_out.empty()) {
       // Particle k > 1 of the run goes to FILE_k.ext.
-      std::string path = ro.curvature_out;
+      std::string path = roundness_->curvature_out;
       if (curvature_files_ > 0) {
         const auto dot = path.find_last_of('.');
         const std::string suffix = "_" + std::to_string(curvature_files_ + 1);
@@ -294,7 +235,7 @@ private:
       }
       ++curvature_files_;
       try {
-        write_curvature(path, mesh, *curvature);
+        write_curvature(path, a.surface, *ra.curvature.value);
         entry["curvature"]["file"] = path;
       } catch (const std::exception& e) {
         entry["curvature"]["file_error"] = e.what();
@@ -302,61 +243,44 @@ private:
         failed_ = true;
       }
     }
+    std::string note;
     Json r;
-    // Wadell and Wentworth roundness and the corners are measured against the maximal inscribed sphere
-    // (roundness.h: Wadell 1932, Angelidakis 2021 ch. 2), and so is the Kong-Fonseca angularity: they use
-    // characterise's sphere, never a second computation of it, and are skipped without it.
-    std::string skipped;
-    if (form.from_vertices)
-      skipped = "roundness and angularity need the inscribed sphere and the enclosed solid; " +
-                (form.skipped.empty() ? std::string("the surface bounds no solid") : form.skipped.front().reason);
-    else if (!form.inscribed_sphere)
-      skipped = "Wadell and Wentworth roundness, the corners and the Kong-Fonseca angularity are measured against "
-                "the maximal inscribed sphere, which --no-inscribed-sphere skipped";
-    if (!skipped.empty()) {
-      r["skipped"] = skipped;
+    if (!ra.skipped.empty()) {
+      r["skipped"] = ra.skipped;
       note += ", roundness skipped";
-    } else if (!form.inscribed_sphere->ok()) {
-      r["error"] = "the maximal inscribed sphere failed: " + form.inscribed_sphere->error;
+    } else if (!ra.roundness->ok()) {
+      r["error"] = ra.roundness->error;
       note += ", roundness failed (see the JSON)";
     } else {
-      try {
-        RoundnessOptions opt;
-        opt.inscribed_radius = form.inscribed_sphere->value->sphere.radius;
-        const Roundness round = roundness(mesh, *curvature, opt);
-        r = roundness_json(round);
-        r["angularity_kong_fonseca"] =
-            kong_fonseca_angularity(mesh, *curvature, round.inscribed_radius, opt.corner_tolerance);
-        note += ", roundness " + number(round.wadell) + " (Wadell)";
-      } catch (const std::exception& e) {
-        r["error"] = e.what();
-        note += ", roundness failed (see the JSON)";
+      r = roundness_json(*ra.roundness->value);
+      r["angularity_kong_fonseca"] = ra.angularity_kong_fonseca;
+      note += ", roundness " + number(ra.roundness->value->wadell) + " (Wadell)";
+    }
+    if (ra.harkness_zervos) {
+      if (ra.harkness_zervos->ok()) {
+        r["angularity_harkness_zervos"] = ra.harkness_zervos->value->angularity;
+        r["harkness_zervos"] = harkness_zervos_json(*ra.harkness_zervos->value);
+      } else {
+        r["angularity_harkness_zervos"] = nullptr;
+        r["harkness_zervos"] = Json{{"error", ra.harkness_zervos->error}};
       }
-    }
-    if (form.from_vertices) { // the ellipsoid overlap is a volume: it needs the solid too
-      entry["roundness"] = std::move(r);
-      return note;
-    }
-    try {
-      HarknessZervosOptions ho;
-      ho.ellipsoid.method = ellipsoid_method_from_string(ro.angularity_ellipsoid);
-      const HarknessZervosAngularity h = harkness_zervos_angularity(mesh, ho);
-      r["angularity_harkness_zervos"] = h.angularity;
-      r["harkness_zervos"] = harkness_zervos_json(h);
-    } catch (const std::exception& e) {
-      r["angularity_harkness_zervos"] = nullptr;
-      r["harkness_zervos"] = Json{{"error", e.what()}};
     }
     entry["roundness"] = std::move(r);
     return note;
   }
-#endif
 
-  void fail_particle(Json& entry, const Particle& p, const std::string& what) {
-    const std::string message = with_source(label(p), what);
-    entry["error"] = message;
-    doc_["particles"].push_back(std::move(entry));
-    fail_source(p.source, message);
+  /// "roughness" (docs/cli.md): the area-weighted patch parameters; a failure becomes {"error": ...}.
+  std::string add_roughness(Json& entry, const MethodResult<roughness::ParticleRoughness>& result) {
+    if (!result.ok()) {
+      entry["roughness"] = Json{{"error", result.error}};
+      return ", roughness failed";
+    }
+    const roughness::PatchRoughness& r = result.value->area_weighted;
+    entry["roughness"] = Json{{"lambda_c", analysis_.roughness->cutoff}, {"patch_radius", analysis_.roughness->patch_radius},
+                              {"patches", result.value->patches.size()}, {"Sa", r.Sa}, {"Sq", r.Sq}, {"Ssk", r.Ssk},
+                              {"Sku", r.Sku}, {"Sp", r.Sp}, {"Sv", r.Sv}, {"Sz", r.Sz}, {"Sdq", r.Sdq},
+                              {"Sdr", r.Sdr}};
+    return ", roughness Sq " + number(r.Sq);
   }
 
   /// ", sphericity 0.806, min_volume: angelidakis compact, zingg spheroid" plus the failed methods.
@@ -386,15 +310,16 @@ private:
     return s.str();
   }
 
-  static std::string summary(const Particle& p, const MeshCheck& c, const std::optional<MassProperties>& mp,
-                             const std::optional<ConvexHull>& hull, const Json* repair_report) {
+  static std::string summary(const ParticleAnalysis& a, const Json& entry) {
+    const MeshCheck& c = *a.check;
+    const MassProperties* mp = a.form && !a.form->from_vertices ? &a.form->mass : a.mass ? &*a.mass : nullptr;
     std::ostringstream s;
-    s << label(p) << ": " << c.vertices << " V, " << c.faces << " F, "
+    s << a.label() << ": " << c.vertices << " V, " << c.faces << " F, "
       << (c.closed ? "closed" : c.boundary_edges > 0 ? "open" : "not closed");
     if (c.genus >= 0) s << ", genus " << c.genus;
-    if (mp && hull) {
+    if (mp && a.hull) {
       s << ", V=" << number(mp->volume) << " A=" << number(mp->surface_area) << " convexity "
-        << number(mp->volume / hull->volume);
+        << number(mp->volume / a.hull->volume);
       if (!c.is_valid_solid()) {
         const auto problems = solid_problems(c);
         s << " (warning: ";
@@ -406,60 +331,25 @@ private:
       s << ", not a valid solid (";
       for (std::size_t i = 0; i < problems.size(); ++i) s << (i ? "; " : "") << problems[i];
       s << "): mass properties skipped";
-      if (!repair_report) s << " (try --repair)";
+      if (!a.repair) s << " (try --repair)";
     }
     if (c.isolated_vertices > 0 && mp)
       s << " (" << c.isolated_vertices << (c.isolated_vertices == 1 ? " isolated vertex" : " isolated vertices")
         << " ignored)";
-    if (repair_report && !(*repair_report)["log"].empty()) {
-      const std::size_t steps = (*repair_report)["log"].size();
+    if (a.repair && !entry["repair"]["log"].empty()) {
+      const std::size_t steps = entry["repair"]["log"].size();
       s << ", repaired (" << steps << (steps == 1 ? " step)" : " steps)");
     }
     return s.str();
   }
 
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
-public:
-  /// Characterised particles also get "roughness": particle_roughness over tiles of radius `patch`.
-  void set_roughness(double patch, double cutoff) {
-    roughness_patch_ = patch;
-    roughness_cutoff_ = cutoff > 0 ? cutoff : patch;
-  }
-
-private:
-  /// "roughness" (docs/cli.md): the area-weighted patch parameters; a failure becomes {"error": ...}.
-  std::string add_roughness(Json& entry, const Mesh& mesh) {
-    try {
-      roughness::ParticleRoughnessOptions ro;
-      ro.cutoff = roughness_cutoff_;
-      ro.patch_radius = roughness_patch_;
-      const roughness::ParticleRoughness r = roughness::particle_roughness(mesh, ro);
-      const roughness::PatchRoughness& a = r.area_weighted;
-      entry["roughness"] = Json{{"lambda_c", roughness_cutoff_}, {"patch_radius", roughness_patch_},
-                                {"patches", r.patches.size()}, {"Sa", a.Sa}, {"Sq", a.Sq}, {"Ssk", a.Ssk},
-                                {"Sku", a.Sku}, {"Sp", a.Sp}, {"Sv", a.Sv}, {"Sz", a.Sz}, {"Sdq", a.Sdq},
-                                {"Sdr", a.Sdr}};
-      return ", roughness Sq " + number(a.Sq);
-    } catch (const std::exception& e) {
-      entry["roughness"] = Json{{"error", e.what()}};
-      return ", roughness failed";
-    }
-  }
-  double roughness_patch_ = 0, roughness_cutoff_ = 0;
-#endif
-
   const InfoOptions& options_;
-  const CharacteriseOptions* characterise_;
   const RoundnessCommandOptions* roundness_;
+  ParticleAnalysisOptions analysis_;
   int curvature_files_ = 0;
-  CheckOptions check_options_;
-  MassPropertiesOptions mass_options_;
-  RepairOptions repair_options_;
   Json doc_;
   bool failed_ = false;
 };
-
-
 
 /// stdout when path is empty. False (and the error reported) when it could not be written.
 bool write_json(const Json& doc, const std::string& path) {
@@ -639,9 +529,7 @@ int run_characterise(const CharacteriseCommandOptions& options) {
   }
 
   InfoReport report(options.info, &co, &options.roundness);
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   report.set_roughness(options.roughness_patch, options.roughness_cutoff);
-#endif
   for (const std::string& path : options.info.files) report.add_file(path);
   bool ok = write_json(report.document(), options.info.json_path);
   if (!options.csv_path.empty() && !write_text(options.csv_path, csv_text(report.document(), csv_columns(co, options.roundness.enabled)))) {

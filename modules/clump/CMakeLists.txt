@@ -14,5 +14,4 @@ grainshape_add_module(NAME clump
     src/clump_surface.cpp
     src/clump_quality.cpp
     src/internal/voxels.cpp
-    src/internal/mesh_distance.cpp
-  DEPENDS core form)
+    src/internal/mesh_distance.cpp)

@@ -21,5 +21,4 @@ grainshape_add_module(NAME export
     src/tetrahedralise_mesh3.cpp
     src/internal/prepare.cpp
     src/internal/paths.cpp
-  DEPENDS core clump
   PRIVATE_LIBS CGAL::CGAL)

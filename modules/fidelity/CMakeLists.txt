@@ -13,7 +13,6 @@ grainshape_add_module(NAME fidelity
     src/fidelity_select.cpp
     src/shape_distribution.cpp
     src/transport.cpp
-  DEPENDS core form clump roundness
   PRIVATE_LIBS CGAL::CGAL CGAL::Eigen3_support)
 # LEMON 1.3.1 (Debian liblemon-dev): only its header-only network simplex and static graph, in
 # src/shape_distribution.cpp; nothing from liblemon.a is needed. Its lemonConfig.cmake sets only variables.

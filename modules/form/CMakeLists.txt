@@ -15,5 +15,4 @@ grainshape_add_module(NAME form
     src/orientation_tensor.cpp
     src/form_indices.cpp
     src/characterise.cpp
-  DEPENDS core
   PRIVATE_LIBS CGAL::CGAL CGAL::Eigen3_support)

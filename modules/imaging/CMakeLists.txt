@@ -26,5 +26,4 @@ grainshape_add_module(NAME imaging
     src/surface_reconstruction.cpp
     src/internal/raw_data.cpp
     src/internal/slice_reader.cpp
-  DEPENDS core
   PRIVATE_LIBS ZLIB::ZLIB TIFF::TIFF CGAL::CGAL CGAL::Eigen3_support)

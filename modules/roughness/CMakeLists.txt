@@ -28,7 +28,6 @@ grainshape_add_module(NAME roughness
     src/internal/text_io.cpp
     src/internal/md5.cpp
     src/internal/fft.cpp
-  DEPENDS core
   PRIVATE_LIBS ${GRAINSHAPE_FFTW3_LIBRARY} ${GRAINSHAPE_ZIP_LIBRARY} ${GRAINSHAPE_PUGIXML_LIBRARY})
 target_include_directories(grainshape_roughness SYSTEM PRIVATE
   ${GRAINSHAPE_FFTW3_INCLUDE_DIR} ${GRAINSHAPE_ZIP_INCLUDE_DIR} ${GRAINSHAPE_PUGIXML_INCLUDE_DIR})

@@ -11,5 +11,4 @@ grainshape_add_module(NAME roundness
     src/angularity.cpp
     src/mesh_intersection.cpp
     src/internal/mesh_adjacency.cpp
-  DEPENDS core form
   PRIVATE_LIBS CGAL::CGAL)

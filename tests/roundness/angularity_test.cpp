@@ -54,6 +54,26 @@ TEST_CASE("intersection volume by corefinement is exact on boxes", "[angularity]
   CHECK_THROWS_AS(intersection_volume(inward, a), TopologyError);
 }
 
+TEST_CASE("intersection volume does not depend on the order of faces or of their vertices", "[angularity]") {
+  // The corefined intersection's face order follows the inputs' order (and CGAL's hash maps); the volume
+  // is summed in a canonical order, so permuting the faces and rotating each face's vertex list gives the
+  // same bits. Icospheres make a curved, many-faced intersection where summation order shows.
+  const Mesh a = icosphere(1.0, 3);
+  const Mesh b = translated(ellipsoid(1.2, 0.8, 0.6, 3), Eigen::Vector3d(0.7, 0.2, -0.1));
+  const double v = intersection_volume(a, b);
+  CHECK(v > 0);
+  Mesh p = a;
+  const Eigen::Index n = p.F.rows();
+  for (Eigen::Index f = 0; f < n; ++f) {
+    const Eigen::Index g = (f * 37 + 11) % n; // a permutation: gcd(37, n) = 1 for n = 1280
+    p.F.row(f) = a.F.row(g);
+    if (f % 3 == 1) p.F.row(f) = Eigen::RowVector3i(a.F(g, 1), a.F(g, 2), a.F(g, 0));
+  }
+  REQUIRE(n == 1280);
+  CHECK(intersection_volume(p, b) == v);
+  CHECK(intersection_volume(b, p) == intersection_volume(b, a));
+}
+
 TEST_CASE("Harkness-Zervos angularity: ~0 for a sphere and an ellipsoid, larger for sharper boxes", "[angularity]") {
   // Nearly coincident surfaces are the costly case for corefinement: keep these meshes small.
   HarknessZervosOptions small;

@@ -1,5 +1,7 @@
 #include "grainshape/form/characterise.h"
 
+#include "internal/shared_pieces.h"
+
 #include <grainshape/core/checks.h>
 #include <grainshape/core/exceptions.h>
 #include <grainshape/core/transforms.h>
@@ -91,10 +93,13 @@ const EllipsoidResult* FormReport::find(EllipsoidMethod method) const {
 }
 
 FormReport characterise(const Mesh& input, const CharacteriseOptions& options) {
-  FormReport report;
   CheckOptions check_options;
   check_options.self_intersections = false; // warnings only: the divergence theorem still applies
-  const MeshCheck check = check_mesh(input, check_options);
+  return characterise(input, check_mesh(input, check_options), options);
+}
+
+FormReport characterise(const Mesh& input, const MeshCheck& check, const CharacteriseOptions& options) {
+  FormReport report;
   if (input.num_vertices() == 0 || input.num_faces() == 0)
     throw InvalidInputError("characterise: the mesh is empty (" + std::to_string(input.num_vertices()) +
                             " vertices, " + std::to_string(input.num_faces()) + " faces)");
@@ -151,13 +156,20 @@ FormReport characterise(const Mesh& input, const CharacteriseOptions& options) {
     report.skipped.push_back({name, needs_solid + no_solid});
     return true;
   };
+  // The hull and the default mass properties are shared by the methods that need them (the exact boxes,
+  // the mvee and inertia ellipsoids, the Chebyshev ball); with another density or exact arithmetic the
+  // methods compute their own double, density-1 moments, so every result equals the standalone call's.
+  internal::SharedPieces shared;
+  shared.hull = &report.hull;
+  const bool default_mass = options.mass.arithmetic == Arithmetic::Double && options.mass.density == 1.0;
+  if (!report.from_vertices && default_mass) shared.mass = &report.mass;
   for (const ObbMethod m : boxes) {
     if (m == ObbMethod::Inertia && needs_mass("obb.inertia")) continue;
     ObbResult r;
     r.method = m;
     ObbOptions o = options.obb;
     o.method = m;
-    attempt(r, [&] { return oriented_bounding_box(mesh, o); });
+    attempt(r, [&] { return internal::oriented_bounding_box(mesh, o, shared); });
     report.obbs.push_back(std::move(r));
   }
   for (const EllipsoidMethod m : ellipsoids) {
@@ -166,7 +178,7 @@ FormReport characterise(const Mesh& input, const CharacteriseOptions& options) {
     r.method = m;
     EllipsoidOptions o = options.ellipsoid;
     o.method = m;
-    attempt(r, [&] { return fit_ellipsoid(mesh, o); });
+    attempt(r, [&] { return internal::fit_ellipsoid(mesh, o, shared); });
     report.ellipsoids.push_back(std::move(r));
   }
   if (options.bounding_sphere) {
@@ -175,7 +187,7 @@ FormReport characterise(const Mesh& input, const CharacteriseOptions& options) {
   }
   if (options.inscribed_sphere && !report.from_vertices) {
     report.inscribed_sphere.emplace();
-    attempt(*report.inscribed_sphere, [&] { return maximal_inscribed_sphere(mesh, options.inscribed); });
+    attempt(*report.inscribed_sphere, [&] { return internal::maximal_inscribed_sphere(mesh, options.inscribed, shared); });
   }
   if (options.orientation_tensor) {
     report.orientation_tensor.emplace();

@@ -2,6 +2,7 @@
 // Khachiyan's minimum-volume enclosing ellipsoid with Todd–Yildirim away steps. No CGAL here: the
 // hull comes from grainshape::convex_hull, the moments from grainshape::mass_properties.
 #include "grainshape/form/ellipsoid_fit.h"
+#include "internal/shared_pieces.h"
 
 #include "grainshape/core/convex_hull.h"
 #include "grainshape/core/exceptions.h"
@@ -181,11 +182,11 @@ Ellipsoid fit_lsq(const Mesh& mesh) {
 // Inertia-equivalent ellipsoid. A solid ellipsoid with semi-axes a₁, a₂, a₃ along its axes has
 // I₁/m = (a₂² + a₃²)/5 (cyclically), so a₁² = 5(I₂ + I₃ − I₁)/(2m): the same mass-normalised principal
 // moments as the particle (density-free, since I ∝ ρ and m ∝ ρ).
-Ellipsoid fit_inertia(const Mesh& mesh) {
+Ellipsoid fit_inertia(const Mesh& mesh, const MassProperties* shared_mass) {
   const char* what = "fit_ellipsoid (inertia)";
   internal::require_points(mesh.V, 4, what);
   internal::require_faces(mesh, what);
-  const MassProperties mp = mass_properties(mesh);
+  const MassProperties mp = shared_mass ? *shared_mass : mass_properties(mesh);
   if (!(mp.volume > 0))
     throw TopologyError(std::string(what) + ": the mesh encloses a non-positive volume (" + format(mp.volume) +
                         "): oriented inward or flat");
@@ -298,12 +299,13 @@ Eigen::VectorXd mvee_interior_point_design(const Eigen::Matrix<double, 4, Eigen:
 // recomputed from scratch every 64 iterations, when the points that provably cannot touch the optimal
 // ellipsoid are also dropped (Harman & Pronzato 2007): on the thesis torus's 15,300 hull vertices
 // this cuts the cost per iteration several-fold.
-Ellipsoid fit_mvee(const Mesh& mesh, const EllipsoidOptions& opt) {
+Ellipsoid fit_mvee(const Mesh& mesh, const EllipsoidOptions& opt, const ConvexHull* shared_hull) {
   const char* what = "fit_ellipsoid (mvee)";
   internal::require_points(mesh.V, 4, what);
   if (!(opt.mvee_tolerance > 0) || opt.max_iterations < 1)
     throw InvalidInputError(std::string(what) + ": mvee_tolerance must be > 0 and max_iterations ≥ 1");
-  const ConvexHull hull = convex_hull(mesh.V);
+  const ConvexHull own = shared_hull ? ConvexHull{} : convex_hull(mesh.V);
+  const ConvexHull& hull = shared_hull ? *shared_hull : own;
   const Eigen::Index n_all = hull.mesh.V.rows();
   const Eigen::Vector3d g = hull.mesh.V.colwise().mean().transpose();
   const double scale = (hull.mesh.V.rowwise() - g.transpose()).rowwise().norm().maxCoeff();
@@ -439,10 +441,14 @@ EllipsoidMethod ellipsoid_method_from_string(const std::string& name) {
 }
 
 Ellipsoid fit_ellipsoid(const Mesh& mesh, const EllipsoidOptions& options) {
+  return internal::fit_ellipsoid(mesh, options, {});
+}
+
+Ellipsoid internal::fit_ellipsoid(const Mesh& mesh, const EllipsoidOptions& options, const SharedPieces& shared) {
   switch (options.method) {
   case EllipsoidMethod::Lsq: return fit_lsq(mesh);
-  case EllipsoidMethod::Inertia: return fit_inertia(mesh);
-  case EllipsoidMethod::Mvee: return fit_mvee(mesh, options);
+  case EllipsoidMethod::Inertia: return fit_inertia(mesh, shared.mass);
+  case EllipsoidMethod::Mvee: return fit_mvee(mesh, options, shared.hull);
   }
   throw InvalidInputError("fit_ellipsoid: unknown method");
 }

@@ -4,6 +4,7 @@
 // seeded on a voxel grid (inside test by ray crossings with signed winding) and refined by
 // Nelder–Mead on the AABB-tree distance. CGAL is used for the LP and the AABB tree only.
 #include "grainshape/form/inscribed_sphere.h"
+#include "internal/shared_pieces.h"
 #include "grainshape/support/disjoint_set.h"
 
 #include "grainshape/core/checks.h"
@@ -444,6 +445,11 @@ std::string to_string(InscribedMethod m) {
 }
 
 InscribedSphere maximal_inscribed_sphere(const Mesh& mesh, const InscribedOptions& options) {
+  return internal::maximal_inscribed_sphere(mesh, options, {});
+}
+
+InscribedSphere internal::maximal_inscribed_sphere(const Mesh& mesh, const InscribedOptions& options,
+                                                   const SharedPieces& shared) {
   require_closed_outward(mesh, "maximal_inscribed_sphere");
   InscribedSphere result;
   result.method = options.method;
@@ -454,7 +460,7 @@ InscribedSphere maximal_inscribed_sphere(const Mesh& mesh, const InscribedOption
       // inside (winding number) and no part of the surface closer than its radius. A convexity
       // threshold would not do: a thin crack barely changes the volume but can halve the inscribed
       // sphere, and float32 files of convex solids miss any tight threshold.
-      hull = convex_hull(mesh.V);
+      hull = shared.hull ? *shared.hull : convex_hull(mesh.V);
       const Sphere lp = chebyshev_centre(*hull);
       if (lp_ball_is_inside(mesh, lp)) {
         result.method = InscribedMethod::ChebyshevLp;
@@ -464,7 +470,7 @@ InscribedSphere maximal_inscribed_sphere(const Mesh& mesh, const InscribedOption
         result.sphere = distance_field_maximum(mesh, options.voxels_along_longest);
       }
     } else if (result.method == InscribedMethod::ChebyshevLp) {
-      if (!hull) hull = convex_hull(mesh.V);
+      if (!hull) hull = shared.hull ? *shared.hull : convex_hull(mesh.V);
       result.sphere = chebyshev_centre(*hull);
     } else {
       result.sphere = distance_field_maximum(mesh, options.voxels_along_longest);

@@ -10,6 +10,7 @@
 // normals pass near the axes of a surviving cell, and only the part of the family inside it, can hold
 // a better box. Support vertices are found by hill-climbing on the hull graph from warm starts.
 #include "grainshape/form/obb.h"
+#include "internal/shared_pieces.h"
 
 #include "internal/obb_cgal.h"
 
@@ -143,8 +144,9 @@ struct Hull {
   Matrix3d pca_axes = Matrix3d::Identity(); // principal axes of the hull's surface (a cheap first box)
 };
 
-Hull build_hull(const Vertices& points) {
-  const ConvexHull ch = convex_hull(points);
+Hull build_hull(const Vertices& points, const ConvexHull* shared_hull) {
+  const ConvexHull own = shared_hull ? ConvexHull{} : convex_hull(points);
+  const ConvexHull& ch = shared_hull ? *shared_hull : own;
   Hull h;
   const Eigen::Index n = ch.mesh.V.rows();
   const Vector3d lo = ch.mesh.V.colwise().minCoeff().transpose(), hi = ch.mesh.V.colwise().maxCoeff().transpose();
@@ -1005,14 +1007,15 @@ void Search::sweep_all() {
 // `seeds` are frames tried before the search; `late_seeds` (may be empty) gives frames tried only when
 // the search did not prove its box optimal (so costly seeds are not computed when they cannot win).
 Obb best_box(const Vertices& V, Objective o, const std::vector<Matrix3d>& seeds,
-             const std::function<std::vector<Matrix3d>()>& late_seeds, const ObbOptions& options) {
+             const std::function<std::vector<Matrix3d>()>& late_seeds, const ObbOptions& options,
+             const ConvexHull* shared_hull) {
   if (!(options.relative_tolerance >= 0 && options.relative_tolerance < 1))
     throw InvalidInputError("oriented_bounding_box: relative_tolerance must be in [0, 1), got " +
                             std::to_string(options.relative_tolerance));
   if (options.work_budget < 0)
     throw InvalidInputError("oriented_bounding_box: work_budget must be ≥ 0 (0 = unlimited), got " +
                             std::to_string(options.work_budget));
-  const Hull h = build_hull(V);
+  const Hull h = build_hull(V, shared_hull);
   // Area and edge sum are settled by the tolerance alone: it must be above the bounds' rounding.
   const double tol = o == Objective::Volume ? options.relative_tolerance : std::max(options.relative_tolerance, 1e-10);
   Search s(h, o, tol, options.work_budget);
@@ -1091,13 +1094,18 @@ Obb box_in_frame(const Vertices& points, const Eigen::Matrix3d& axes) {
 }
 
 Obb oriented_bounding_box(const Mesh& mesh, const ObbOptions& options) {
+  return internal::oriented_bounding_box(mesh, options, {});
+}
+
+Obb internal::oriented_bounding_box(const Mesh& mesh, const ObbOptions& options, const SharedPieces& shared) {
+  const auto principal_axes = [&] { return (shared.mass ? *shared.mass : mass_properties(mesh)).principal_axes; };
   const std::string name = to_string(options.method);
   check_points(mesh.V, name.c_str());
   Obb box;
   switch (options.method) {
   case ObbMethod::Aabb: box = box_in_frame(mesh.V, Matrix3d::Identity()); break;
   case ObbMethod::Pca: box = box_in_frame(mesh.V, surface_pca_axes(mesh)); break;
-  case ObbMethod::Inertia: box = box_in_frame(mesh.V, mass_properties(mesh).principal_axes); break;
+  case ObbMethod::Inertia: box = box_in_frame(mesh.V, principal_axes()); break;
   case ObbMethod::Cgal: box = box_in_frame(mesh.V, internal::cgal_obb_axes(mesh.V, options.seed)); break;
   case ObbMethod::MinVolume:
   case ObbMethod::MinArea:
@@ -1109,12 +1117,12 @@ Obb oriented_bounding_box(const Mesh& mesh, const ObbOptions& options) {
     // minimum volume cannot be beaten by them, so for the volume they are computed only when the
     // search stops short of a proof (their surface and mass integrals cost more than the whole search
     // on a large scanned mesh with a small hull: 0.06 s of 0.11 s on stone_flake_1.ply).
-    auto mesh_frames = [&mesh] {
+    auto mesh_frames = [&mesh, &principal_axes] {
       std::vector<Matrix3d> frames;
       if (mesh.F.rows() > 0) {
         try {
           frames.push_back(surface_pca_axes(mesh));
-          frames.push_back(mass_properties(mesh).principal_axes);
+          frames.push_back(principal_axes());
         } catch (const Error&) {
           // open or degenerate surfaces: the hull alone decides
         }
@@ -1129,7 +1137,7 @@ Obb oriented_bounding_box(const Mesh& mesh, const ObbOptions& options) {
       const auto frames = mesh_frames();
       seeds.insert(seeds.end(), frames.begin(), frames.end());
     }
-    box = best_box(mesh.V, o, seeds, late, options);
+    box = best_box(mesh.V, o, seeds, late, options, shared.hull);
     return box;
   }
   }

@@ -34,7 +34,7 @@ HarknessZervosAngularity harkness_zervos_angularity(const Mesh& mesh, const Hark
     throw InvalidInputError("harkness_zervos_angularity: ellipsoid_subdivisions must be in [2, 7], got " +
                             std::to_string(o.ellipsoid_subdivisions));
   HarknessZervosAngularity h;
-  h.ellipsoid = fit_ellipsoid(mesh, o.ellipsoid);
+  h.ellipsoid = o.fitted ? *o.fitted : fit_ellipsoid(mesh, o.ellipsoid);
   Mesh e = icosphere(1.0, o.ellipsoid_subdivisions);
   const Eigen::Matrix3d A = h.ellipsoid.axes * h.ellipsoid.semi_axes.asDiagonal();
   for (Eigen::Index i = 0; i < e.V.rows(); ++i)

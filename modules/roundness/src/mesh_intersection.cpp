@@ -8,9 +8,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <vector>
 
 namespace grainshape {
@@ -46,6 +48,43 @@ SurfaceMesh to_surface_mesh(const Mesh& m, const Eigen::RowVector3d& shift, cons
   return sm;
 }
 
+/// The volume a closed, outward surface mesh encloses, independent of the order of its faces and of the
+/// rotation of each face's vertex list. Corefinement's output order follows its internal hash maps, which
+/// differs between runs with different heap layouts (seen: a last-digit change of the Harkness–Zervos
+/// overlap when only an output path on the command line got longer); PMP::volume sums in that order.
+/// Here each triangle starts at its lexicographically smallest vertex, the triangles are sorted, and the
+/// signed tetrahedra are summed with Neumaier's compensation.
+double canonical_volume(const SurfaceMesh& m) {
+  using Triangle = std::array<double, 9>;
+  std::vector<Triangle> triangles;
+  triangles.reserve(m.number_of_faces());
+  for (const auto f : m.faces()) {
+    std::array<std::array<double, 3>, 3> v;
+    int k = 0;
+    for (const auto vd : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      if (k == 3) throw SolverError("intersection_volume: the intersection has a face that is not a triangle");
+      const auto& p = m.point(vd);
+      v[static_cast<std::size_t>(k++)] = {p.x(), p.y(), p.z()};
+    }
+    if (k != 3) throw SolverError("intersection_volume: the intersection has a face that is not a triangle");
+    const std::size_t first = static_cast<std::size_t>(std::min_element(v.begin(), v.end()) - v.begin());
+    Triangle t;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t c = 0; c < 3; ++c) t[3 * i + c] = v[(first + i) % 3][c];
+    triangles.push_back(t);
+  }
+  std::sort(triangles.begin(), triangles.end());
+  double sum = 0, compensation = 0;
+  for (const Triangle& t : triangles) {
+    const double term = (t[0] * (t[4] * t[8] - t[5] * t[7]) - t[1] * (t[3] * t[8] - t[5] * t[6]) +
+                         t[2] * (t[3] * t[7] - t[4] * t[6])) / 6.0;
+    const double s2 = sum + term;
+    compensation += std::abs(sum) >= std::abs(term) ? (sum - s2) + term : (term - s2) + sum;
+    sum = s2;
+  }
+  return sum + compensation;
+}
+
 } // namespace
 
 double intersection_volume(const Mesh& a, const Mesh& b) {
@@ -71,7 +110,7 @@ double intersection_volume(const Mesh& a, const Mesh& b) {
     throw SolverError(std::string("intersection_volume: CGAL failed: ") + e.what());
   }
   if (out.number_of_faces() == 0) return 0;
-  return PMP::volume(out);
+  return canonical_volume(out);
 }
 
 } // namespace grainshape

@@ -16,6 +16,7 @@
 ///   Wadell sphericity, the inscribed sphere, the inertia box and the inertia ellipsoid need the solid
 ///   and are listed in FormReport::skipped with the reason.
 
+#include <grainshape/core/checks.h>
 #include <grainshape/core/convex_hull.h>
 #include <grainshape/core/mass_properties.h>
 #include <grainshape/core/mesh.h>
@@ -147,5 +148,10 @@ struct FormReport {
 /// \throw TopologyError when from_vertices is false and the surface is open, has non-manifold edges
 ///        or is inconsistently oriented.
 FormReport characterise(const Mesh& mesh, const CharacteriseOptions& options = {});
+
+/// The same with the topology already checked (analyse_particle checks once, with the self-intersection
+/// test or without): the result equals characterise(mesh, options).
+/// \pre check == check_mesh(mesh, o) for some CheckOptions o (self-intersections are not used).
+FormReport characterise(const Mesh& mesh, const MeshCheck& check, const CharacteriseOptions& options);
 
 } // namespace grainshape

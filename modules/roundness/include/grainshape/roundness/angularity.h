@@ -19,6 +19,8 @@
 #include <grainshape/form/ellipsoid_fit.h>
 #include <grainshape/roundness/curvature.h>
 
+#include <optional>
+
 namespace grainshape {
 
 /// Kong & Fonseca 2018 angularity: Σ_j A_j [face_H_j > (1 + tolerance)/R_in] / Σ_j A_j over faces j
@@ -46,6 +48,9 @@ struct HarknessZervosOptions {
   }();
   /// The ellipsoid is meshed as an icosphere of this level (20·4^s faces) mapped onto it, in [2, 7].
   int ellipsoid_subdivisions = 5;
+  /// An ellipsoid already fitted to this mesh with `ellipsoid` (characterise's, say): used instead of
+  /// fitting it again. \pre equal to fit_ellipsoid(mesh, ellipsoid) when set.
+  std::optional<Ellipsoid> fitted;
 };
 
 struct HarknessZervosAngularity {

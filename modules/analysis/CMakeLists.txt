@@ -1,0 +1,6 @@
+# grainshape::analysis — the whole characterisation of a particle in one call (checks, repair, mass
+# properties, hull, form, curvature, roundness, angularity, roughness), each shared piece computed once.
+# No CGAL here: it only calls the modules below it.
+grainshape_add_module(NAME analysis
+  SOURCES
+    src/analyse_particle.cpp)
