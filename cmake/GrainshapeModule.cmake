@@ -21,6 +21,11 @@ function(grainshape_add_module)
     target_link_libraries(${t} PUBLIC grainshape::${d})
   endforeach()
   target_link_libraries(${t} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS} $<BUILD_INTERFACE:grainshape_support>)
+  if(BUILD_SHARED_LIBS)
+    # Private namespaces stay out of the dynamic symbol table (cmake/grainshape_exports.map).
+    target_link_options(${t} PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/grainshape_exports.map")
+    set_property(TARGET ${t} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/grainshape_exports.map)
+  endif()
   grainshape_sanitize(${t})
   install(TARGETS ${t} EXPORT grainshape_${ARG_NAME}_targets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

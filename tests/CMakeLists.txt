@@ -33,6 +33,16 @@ if(TARGET grainshape::core)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 endif()
 
+# The shared libraries export no private-namespace symbol (cmake/grainshape_exports.map).
+if(BUILD_SHARED_LIBS)
+  set(_grainshape_libs "")
+  foreach(m IN LISTS GRAINSHAPE_MODULES)
+    list(APPEND _grainshape_libs $<TARGET_FILE:grainshape_${m}>)
+  endforeach()
+  add_test(NAME exported_symbols
+    COMMAND ${CMAKE_COMMAND} -DLIBS=${_grainshape_libs} -P ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.cmake)
+endif()
+
 foreach(m form roughness clump roundness export imaging fidelity analysis)
   if(TARGET grainshape::${m})
     add_subdirectory(${m})
