@@ -1,7 +1,6 @@
 #include "commands.h"
 
 #include "inputs.h"
-#include "json_report.h"
 
 #include "grainshape/core/combine.h"
 #include "grainshape/core/checks.h"
@@ -12,6 +11,7 @@
 #include "grainshape/core/repair.h"
 #include "grainshape/core/transforms.h"
 #include "grainshape/analysis/analyse_particle.h"
+#include "grainshape/analysis/particle_json.h"
 #include "grainshape/form/characterise.h"
 #include "grainshape/roundness/curvature_io.h"
 
@@ -33,6 +33,8 @@
 #endif
 
 namespace grainshape::cli {
+
+using Json = nlohmann::ordered_json;
 
 const char* version() { return GRAINSHAPE_VERSION; }
 
@@ -137,40 +139,37 @@ public:
 
 private:
   void fail_source(const std::string& source, const std::string& message) {
-    doc_["errors"].push_back(error_json(source, message));
+    doc_["errors"].push_back(Json{{"source", source}, {"message", message}});
     report_error(message);
     failed_ = true;
   }
 
-  /// One particle's JSON object (keys in the order of docs/cli.md); prints its warnings, summary line or
-  /// error, and writes its curvature file.
+  /// One particle's JSON object (particle_json.h); prints its warning, summary line or error, and writes
+  /// its curvature file.
   Json render(const ParticleAnalysis& a) {
-    Json entry;
-    entry["source"] = a.source;
-    entry["name"] = a.name;
-    if (a.check) add_checks(entry, *a.check);
-    std::string note;
+    const std::string message = a.ok() ? std::string() : with_source(a.label(), a.error);
+    Json entry = Json::parse(particle_json(a, analysis_, message));
     if (a.check && a.reoriented && (a.mass || a.form)) warn_reoriented(a);
+    std::string note;
     if (a.form && a.form->from_vertices) {
-      note = add_vertex_form(entry, a);
+      note = ", form from the vertices only (hull V=" + number(a.form->hull.volume) + ")" + form_summary(*a.form);
+      if (a.roundness) write_curvature_file(entry, a);
     } else if (a.form) {
-      note = add_solid_form(entry, a);
+      note = form_summary(*a.form);
+      if (a.roundness) note += roundness_note(entry, a);
+      if (a.roughness)
+        note += a.roughness->ok() ? ", roughness Sq " + number(a.roughness->value->area_weighted.Sq) : ", roughness failed";
     } else if (!a.form_error.empty()) {
-      entry["form_error"] = a.form_error;
       note = ", form not characterised (" + a.form_error + ")";
-    } else if (a.mass) {
-      entry["reoriented"] = a.reoriented;
-      add_mass_properties(entry, *a.mass);
-      if (a.hull) add_convex_hull(entry, *a.hull, a.mass->volume);
-      if (analysis_.form) note = ", form not characterised (the enclosed volume is not positive; --strict)";
+    } else if (a.mass && analysis_.form) {
+      note = ", form not characterised (the enclosed volume is not positive; --strict)";
     }
-    if (a.repair) entry["repair"] = repair_json(*a.repair);
     if (!a.ok()) {
-      const std::string message = with_source(a.label(), a.error);
-      entry["error"] = message;
-      fail_source(a.source, message);
+      doc_["errors"].push_back(Json{{"source", a.source}, {"message", message}});
+      report_error(message);
+      failed_ = true;
     } else {
-      std::cerr << summary(a, entry) << note << '\n';
+      std::cerr << summary(a) << note << '\n';
     }
     return entry;
   }
@@ -181,106 +180,34 @@ private:
               << "): measured as the solid it encloses, faces reversed (--strict refuses)\n";
   }
 
-  /// A closed surface's form (reversed first when wound inward): the mass-property keys, the hull, then
-  /// characterise's keys, roundness and roughness. Returns the summary-line note.
-  std::string add_solid_form(Json& entry, const ParticleAnalysis& a) {
-    const FormReport& form = *a.form;
-    entry["reoriented"] = form.reoriented;
-    add_mass_properties(entry, form.mass);
-    add_convex_hull(entry, form.hull, form.mass.volume);
-    entry["from_vertices"] = false;
-    add_characterisation(entry, form);
-    std::string note = form_summary(form);
-    if (a.roundness) note += add_roundness(entry, a);
-    if (a.roughness) note += add_roughness(entry, *a.roughness);
-    return note;
-  }
-
-  /// A surface that bounds no solid: the hull of its vertices and what characterise computed from the
-  /// vertices and faces, "skipped" listing the rest (docs/cli.md). Returns the summary-line note.
-  std::string add_vertex_form(Json& entry, const ParticleAnalysis& a) {
-    const FormReport& form = *a.form;
-    entry["from_vertices"] = true;
-    entry["hull_volume"] = form.hull.volume;
-    entry["hull_area"] = form.hull.surface_area;
-    add_characterisation(entry, form);
-    Json skipped = Json::array();
-    for (const SkippedQuantity& s : form.skipped) skipped.push_back(Json{{"quantity", s.quantity}, {"reason", s.reason}});
-    const std::string reason = form.skipped.empty() ? std::string() : form.skipped.front().reason;
-    if (a.roundness) {
-      add_roundness(entry, a);
-      skipped.push_back(Json{{"quantity", "roundness"}, {"reason", reason}});
-    }
-    if (analysis_.roughness) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
-    entry["skipped"] = std::move(skipped);
-    return ", form from the vertices only (hull V=" + number(form.hull.volume) + ")" + form_summary(form);
-  }
-
-  /// "curvature" and "roundness" (docs/cli.md); each failure is {"error": ...} in its key. Returns the
-  /// summary-line note.
-  std::string add_roundness(Json& entry, const ParticleAnalysis& a) {
+  /// The summary-line note of "curvature" and "roundness"; writes the curvature file first.
+  std::string roundness_note(Json& entry, const ParticleAnalysis& a) {
     const RoundnessAnalysis& ra = *a.roundness;
-    if (!ra.curvature.ok()) {
-      entry["curvature"] = Json{{"error", ra.curvature.error}};
-      return ", curvature failed (see the JSON)";
-    }
-    entry["curvature"] = curvature_json(ra.summary);
-    if (!roundness_->curvature_out.empty()) {
-      // Particle k > 1 of the run goes to FILE_k.ext.
-      std::string path = roundness_->curvature_out;
-      if (curvature_files_ > 0) {
-        const auto dot = path.find_last_of('.');
-        const std::string suffix = "_" + std::to_string(curvature_files_ + 1);
-        path = dot == std::string::npos ? path + suffix : path.substr(0, dot) + suffix + path.substr(dot);
-      }
-      ++curvature_files_;
-      try {
-        write_curvature(path, a.surface, *ra.curvature.value);
-        entry["curvature"]["file"] = path;
-      } catch (const std::exception& e) {
-        entry["curvature"]["file_error"] = e.what();
-        report_error(e.what()); // a requested output that could not be written fails the run
-        failed_ = true;
-      }
-    }
-    std::string note;
-    Json r;
-    if (!ra.skipped.empty()) {
-      r["skipped"] = ra.skipped;
-      note += ", roundness skipped";
-    } else if (!ra.roundness->ok()) {
-      r["error"] = ra.roundness->error;
-      note += ", roundness failed (see the JSON)";
-    } else {
-      r = roundness_json(*ra.roundness->value);
-      r["angularity_kong_fonseca"] = ra.angularity_kong_fonseca;
-      note += ", roundness " + number(ra.roundness->value->wadell) + " (Wadell)";
-    }
-    if (ra.harkness_zervos) {
-      if (ra.harkness_zervos->ok()) {
-        r["angularity_harkness_zervos"] = ra.harkness_zervos->value->angularity;
-        r["harkness_zervos"] = harkness_zervos_json(*ra.harkness_zervos->value);
-      } else {
-        r["angularity_harkness_zervos"] = nullptr;
-        r["harkness_zervos"] = Json{{"error", ra.harkness_zervos->error}};
-      }
-    }
-    entry["roundness"] = std::move(r);
-    return note;
+    if (!ra.curvature.ok()) return ", curvature failed (see the JSON)";
+    write_curvature_file(entry, a);
+    if (!ra.skipped.empty()) return ", roundness skipped";
+    if (!ra.roundness->ok()) return ", roundness failed (see the JSON)";
+    return ", roundness " + number(ra.roundness->value->wadell) + " (Wadell)";
   }
 
-  /// "roughness" (docs/cli.md): the area-weighted patch parameters; a failure becomes {"error": ...}.
-  std::string add_roughness(Json& entry, const MethodResult<roughness::ParticleRoughness>& result) {
-    if (!result.ok()) {
-      entry["roughness"] = Json{{"error", result.error}};
-      return ", roughness failed";
+  /// --curvature-out: particle k > 1 of the run goes to FILE_k.ext; "file" or "file_error" in "curvature".
+  void write_curvature_file(Json& entry, const ParticleAnalysis& a) {
+    if (roundness_->curvature_out.empty() || !a.roundness->curvature.ok()) return;
+    std::string path = roundness_->curvature_out;
+    if (curvature_files_ > 0) {
+      const auto dot = path.find_last_of('.');
+      const std::string suffix = "_" + std::to_string(curvature_files_ + 1);
+      path = dot == std::string::npos ? path + suffix : path.substr(0, dot) + suffix + path.substr(dot);
     }
-    const roughness::PatchRoughness& r = result.value->area_weighted;
-    entry["roughness"] = Json{{"lambda_c", analysis_.roughness->cutoff}, {"patch_radius", analysis_.roughness->patch_radius},
-                              {"patches", result.value->patches.size()}, {"Sa", r.Sa}, {"Sq", r.Sq}, {"Ssk", r.Ssk},
-                              {"Sku", r.Sku}, {"Sp", r.Sp}, {"Sv", r.Sv}, {"Sz", r.Sz}, {"Sdq", r.Sdq},
-                              {"Sdr", r.Sdr}};
-    return ", roughness Sq " + number(r.Sq);
+    ++curvature_files_;
+    try {
+      write_curvature(path, a.surface, *a.roundness->curvature.value);
+      entry["curvature"]["file"] = path;
+    } catch (const std::exception& e) {
+      entry["curvature"]["file_error"] = e.what();
+      report_error(e.what()); // a requested output that could not be written fails the run
+      failed_ = true;
+    }
   }
 
   /// ", sphericity 0.806, min_volume: angelidakis compact, zingg spheroid" plus the failed methods.
@@ -310,7 +237,7 @@ private:
     return s.str();
   }
 
-  static std::string summary(const ParticleAnalysis& a, const Json& entry) {
+  static std::string summary(const ParticleAnalysis& a) {
     const MeshCheck& c = *a.check;
     const MassProperties* mp = a.form && !a.form->from_vertices ? &a.form->mass : a.mass ? &*a.mass : nullptr;
     std::ostringstream s;
@@ -336,8 +263,8 @@ private:
     if (c.isolated_vertices > 0 && mp)
       s << " (" << c.isolated_vertices << (c.isolated_vertices == 1 ? " isolated vertex" : " isolated vertices")
         << " ignored)";
-    if (a.repair && !entry["repair"]["log"].empty()) {
-      const std::size_t steps = entry["repair"]["log"].size();
+    if (a.repair && !a.repair->log.empty()) {
+      const std::size_t steps = a.repair->log.size();
       s << ", repaired (" << steps << (steps == 1 ? " step)" : " steps)");
     }
     return s.str();

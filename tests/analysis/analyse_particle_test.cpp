@@ -4,6 +4,7 @@
 // sphere and ellipsoid), and every kind of surface: outward, inward (default and strict), open,
 // coplanar, non-finite, several components after repair.
 #include <grainshape/analysis/analyse_particle.h>
+#include <grainshape/analysis/particle_json.h>
 #include <grainshape/core/io.h>
 #include <grainshape/core/primitives.h>
 #include <grainshape/core/transforms.h>
@@ -14,6 +15,7 @@
 #include "core/test_meshes.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -278,4 +280,34 @@ TEST_CASE("analyse_repaired: each component is a particle with the repair report
   REQUIRE(none.size() == 1);
   CHECK_FALSE(none[0].ok());
   CHECK(none[0].check);
+}
+
+TEST_CASE("particle_json: the CLI's keys, in order, with the analysis's numbers", "[analysis]") {
+  const Particle p{"b.obj", "box", box(2.0, 3.0, 5.0, 1)};
+  ParticleAnalysisOptions o = full_options();
+  o.roundness.enabled = false;
+  const ParticleAnalysis a = analyse_particle(p, o);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(particle_json(a, o));
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  REQUIRE(keys.size() > 10);
+  CHECK(keys[0] == "source");
+  CHECK(keys[1] == "name");
+  CHECK(keys[2] == "vertices");
+  CHECK(j["volume"].get<double>() == a.mass->volume);
+  CHECK(j["obb"]["min_volume"]["dimensions"][2].get<double>() == a.form->find(ObbMethod::MinVolume)->value->extents[2]);
+  CHECK(j["inscribed_sphere"]["radius"].get<double>() == a.form->inscribed_sphere->value->sphere.radius);
+  CHECK_FALSE(j.contains("error"));
+  CHECK_FALSE(j.contains("curvature"));
+
+  // A failed particle: what was computed, then the error (the given message, else the analysis's own).
+  Mesh bad = box(1.0, 1.0, 1.0, 1);
+  bad.F(0, 0) = 99;
+  ParticleAnalysis failed = analyse_particle(Particle{"c.obj", "", bad}, o);
+  failed.error = "boom";
+  const nlohmann::ordered_json f = nlohmann::ordered_json::parse(particle_json(failed, o));
+  CHECK(f["error"] == "boom");
+  CHECK(nlohmann::ordered_json::parse(particle_json(failed, o, "c.obj: boom"))["error"] == "c.obj: boom");
+  CHECK(std::prev(f.end()).key() == "error");
+  CHECK(solid_problems(*failed.check).front() == "face indices out of range");
 }

@@ -1,8 +1,17 @@
-#include "json_report.h"
+#include "grainshape/analysis/particle_json.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
-namespace grainshape::cli {
+namespace grainshape {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// The dump never throws on invalid UTF-8 in file or group names: such bytes become U+FFFD.
+std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 Json vector_json(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
@@ -12,10 +21,7 @@ Json matrix_rows_json(const Eigen::Matrix3d& m) {
   return rows;
 }
 
-void add_identity(Json& particle, const Particle& p) {
-  particle["source"] = p.source;
-  particle["name"] = p.name;
-}
+} // namespace
 
 std::vector<std::string> solid_problems(const MeshCheck& c) {
   std::vector<std::string> out;
@@ -46,6 +52,8 @@ std::vector<std::string> solid_problems(const MeshCheck& c) {
   if (out.empty() && !c.is_valid_solid()) out.emplace_back("not a valid closed solid");
   return out;
 }
+
+namespace {
 
 void add_checks(Json& particle, const MeshCheck& c) {
   particle["vertices"] = c.vertices;
@@ -92,8 +100,6 @@ void add_convex_hull(Json& particle, const ConvexHull& hull, double volume) {
   particle["convexity"] = volume / hull.volume;
 }
 
-namespace {
-
 template <class T, class F>
 Json result_json(const MethodResult<T>& r, F&& to_json) {
   return r.ok() ? to_json(*r.value) : Json{{"error", r.error}};
@@ -131,7 +137,6 @@ Json orientation_tensor_json(const OrientationTensor& t) {
   return j;
 }
 
-} // namespace
 
 Json form_indices_json(const FormIndices& f) {
   Json j;
@@ -178,13 +183,9 @@ void add_characterisation(Json& particle, const FormReport& r) {
   particle["form"] = std::move(forms);
 }
 
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
-namespace {
 Json stats_json(const CurvatureStats& s) {
   return Json{{"mean", s.mean}, {"min", s.min}, {"p05", s.p05}, {"p50", s.p50}, {"p95", s.p95}, {"max", s.max}};
 }
-} // namespace
-
 Json curvature_json(const CurvatureSummary& s) {
   Json j;
   j["estimator"] = to_string(s.estimator);
@@ -219,7 +220,34 @@ Json harkness_zervos_json(const HarknessZervosAngularity& h) {
   return Json{{"ellipsoid", to_string(h.ellipsoid.method)}, {"overlap_ratio", h.overlap_ratio},
               {"overlap_volume", h.overlap_volume}, {"ellipsoid_volume", h.ellipsoid_volume}};
 }
-#endif
+
+/// "curvature" and "roundness" (docs/cli.md); each failure is {"error": ...} in its key.
+void add_roundness(Json& entry, const RoundnessAnalysis& ra) {
+  if (!ra.curvature.ok()) {
+    entry["curvature"] = Json{{"error", ra.curvature.error}};
+    return;
+  }
+  entry["curvature"] = curvature_json(ra.summary);
+  Json r;
+  if (!ra.skipped.empty()) {
+    r["skipped"] = ra.skipped;
+  } else if (!ra.roundness->ok()) {
+    r["error"] = ra.roundness->error;
+  } else {
+    r = roundness_json(*ra.roundness->value);
+    r["angularity_kong_fonseca"] = ra.angularity_kong_fonseca;
+  }
+  if (ra.harkness_zervos) {
+    if (ra.harkness_zervos->ok()) {
+      r["angularity_harkness_zervos"] = ra.harkness_zervos->value->angularity;
+      r["harkness_zervos"] = harkness_zervos_json(*ra.harkness_zervos->value);
+    } else {
+      r["angularity_harkness_zervos"] = nullptr;
+      r["harkness_zervos"] = Json{{"error", ra.harkness_zervos->error}};
+    }
+  }
+  entry["roundness"] = std::move(r);
+}
 
 Json repair_json(const RepairReport& r) {
   Json j;
@@ -238,11 +266,68 @@ Json repair_json(const RepairReport& r) {
   return j;
 }
 
-Json error_json(const std::string& source, const std::string& message) {
-  Json j;
-  j["source"] = source;
-  j["message"] = message;
-  return j;
+
+/// The vertex-form keys (docs/cli.md): the hull of the vertices, characterise's keys, and "skipped".
+void add_vertex_form(Json& entry, const ParticleAnalysis& a, const ParticleAnalysisOptions& o) {
+  const FormReport& form = *a.form;
+  entry["from_vertices"] = true;
+  entry["hull_volume"] = form.hull.volume;
+  entry["hull_area"] = form.hull.surface_area;
+  add_characterisation(entry, form);
+  Json skipped = Json::array();
+  for (const SkippedQuantity& s : form.skipped) skipped.push_back(Json{{"quantity", s.quantity}, {"reason", s.reason}});
+  const std::string reason = form.skipped.empty() ? std::string() : form.skipped.front().reason;
+  if (a.roundness) {
+    add_roundness(entry, *a.roundness);
+    skipped.push_back(Json{{"quantity", "roundness"}, {"reason", reason}});
+  }
+  if (o.roughness) skipped.push_back(Json{{"quantity", "roughness"}, {"reason", reason}});
+  entry["skipped"] = std::move(skipped);
 }
 
-} // namespace grainshape::cli
+/// The solid-form keys: mass properties, hull, characterise's keys, roundness, roughness.
+void add_solid_form(Json& entry, const ParticleAnalysis& a, const ParticleAnalysisOptions& o) {
+  const FormReport& form = *a.form;
+  entry["reoriented"] = form.reoriented;
+  add_mass_properties(entry, form.mass);
+  add_convex_hull(entry, form.hull, form.mass.volume);
+  entry["from_vertices"] = false;
+  add_characterisation(entry, form);
+  if (a.roundness) add_roundness(entry, *a.roundness);
+  if (a.roughness) {
+    if (!a.roughness->ok()) {
+      entry["roughness"] = Json{{"error", a.roughness->error}};
+    } else {
+      const roughness::PatchRoughness& r = a.roughness->value->area_weighted;
+      entry["roughness"] = Json{{"lambda_c", o.roughness->cutoff}, {"patch_radius", o.roughness->patch_radius},
+                                {"patches", a.roughness->value->patches.size()}, {"Sa", r.Sa}, {"Sq", r.Sq},
+                                {"Ssk", r.Ssk}, {"Sku", r.Sku}, {"Sp", r.Sp}, {"Sv", r.Sv}, {"Sz", r.Sz},
+                                {"Sdq", r.Sdq}, {"Sdr", r.Sdr}};
+    }
+  }
+}
+
+} // namespace
+
+std::string particle_json(const ParticleAnalysis& a, const ParticleAnalysisOptions& options,
+                          const std::string& error_message) {
+  Json entry;
+  entry["source"] = a.source;
+  entry["name"] = a.name;
+  if (a.check) add_checks(entry, *a.check);
+  if (a.form && a.form->from_vertices) {
+    add_vertex_form(entry, a, options);
+  } else if (a.form) {
+    add_solid_form(entry, a, options);
+  } else if (!a.form_error.empty()) {
+    entry["form_error"] = a.form_error;
+  } else if (a.mass) {
+    entry["reoriented"] = a.reoriented;
+    add_mass_properties(entry, *a.mass);
+    if (a.hull) add_convex_hull(entry, *a.hull, a.mass->volume);
+  }
+  if (a.repair) entry["repair"] = repair_json(*a.repair);
+  if (!a.ok()) entry["error"] = error_message.empty() ? a.error : error_message;
+  return dump(entry);
+}
+} // namespace grainshape
