@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include "inputs.h"
+#include "sample_run.h"
 
 #include "grainshape/core/combine.h"
 #include "grainshape/core/checks.h"
@@ -11,6 +12,7 @@
 #include "grainshape/core/repair.h"
 #include "grainshape/core/transforms.h"
 #include "grainshape/analysis/analyse_particle.h"
+#include "grainshape/analysis/analyse_sample.h"
 #include "grainshape/analysis/particle_json.h"
 #include "grainshape/form/characterise.h"
 #include "grainshape/roundness/curvature_io.h"
@@ -109,29 +111,94 @@ public:
     analysis_.roughness = ro;
   }
 
+  /// --jsonl / --resume, --jobs, --quiet / --verbose and the progress bar (sample_run.h).
+  void start_run() {
+    if (!options_.jsonl_path.empty()) log_.emplace(options_.jsonl_path, options_.resume);
+    progress_.emplace(!options_.quiet);
+  }
+
   void add_file(const std::string& path) {
+    // A source that failed to load in an earlier run is restored, not read again.
+    const std::string source_key = JsonlLog::key_string(path, "", "");
+    if (log_)
+      if (const auto* records = log_->done(source_key)) {
+        for (const Json& r : *records) {
+          doc_["errors"].push_back(Json{{"source", path}, {"message", r.value("source_error", "")}});
+          failed_ = true;
+          ++unread_;
+        }
+        return;
+      }
     LoadedInput input; // images, tetrahedral meshes and point clouds carry a per-particle info entry
     try {
       InputOptions in = options_.input;
       in.drop_isolated_vertices = false; // reported by the checks; the pipeline analyses the surface without them
       input = load_input(path, in);
     } catch (const std::exception& e) {
-      fail_source(path, with_source(path, e.what()));
+      const std::string message = with_source(path, e.what());
+      if (log_) log_->append(Json{{"source", path}, {"name", ""}, {"hash", ""}}, {Json{{"source_error", message}}});
+      progress_->clear();
+      fail_source(path, message);
+      ++unread_;
       return;
     }
-    for (std::size_t i = 0; i < input.particles.size(); ++i) {
-      const Particle& p = input.particles[i];
-      std::vector<ParticleAnalysis> results;
-      if (options_.repair)
-        results = analyse_repaired(p, analysis_);
-      else
-        results.push_back(analyse_particle(p, analysis_));
+    const std::size_t n = input.particles.size();
+    // Per-particle lines for a few particles, or with --verbose; otherwise the bar and one summary line.
+    lines_ = !options_.quiet && (options_.verbose || (n <= few_ && options_.files.size() <= few_));
+    if (!lines_) suppressed_ = true;
+    progress_->add_total(n);
+    std::vector<Json> keys(n);
+    for (std::size_t i = 0; i < n; ++i)
+      keys[i] = Json{{"source", input.particles[i].source}, {"name", input.particles[i].name},
+                     {"hash", geometry_hash(input.particles[i].mesh)}};
+    std::vector<std::vector<Json>> entries(n);
+    SampleRunOptions run;
+    run.jobs = options_.jobs;
+    run.repair = options_.repair;
+    if (log_)
+      run.skip = [&](std::size_t i) {
+        const auto* records = log_->done(JsonlLog::key_string(keys[i]["source"], keys[i]["name"], keys[i]["hash"]));
+        if (!records) return false;
+        entries[i] = *records;
+        progress_->tick(path);
+        return true;
+      };
+    analyse_sample(input.particles, analysis_, run, [&](std::size_t i, std::vector<ParticleAnalysis>&& results) {
       for (ParticleAnalysis& a : results) {
         Json entry = render(a);
         if (i < input.info.size()) entry[input.info_key] = input.info[i];
+        entries[i].push_back(std::move(entry));
+      }
+      if (log_) log_->append(keys[i], entries[i]);
+      progress_->tick(path);
+    });
+    // In input order, restored and new alike, so a resumed run's report equals an uninterrupted one's.
+    for (std::vector<Json>& list : entries)
+      for (Json& entry : list) {
+        ++particles_;
+        if (entry.contains("error")) {
+          doc_["errors"].push_back(Json{{"source", entry["source"]}, {"message", entry["error"]}});
+          failed_ = true;
+          ++failures_;
+        }
         doc_["particles"].push_back(std::move(entry));
       }
-    }
+  }
+
+  /// The one summary line of a run whose per-particle lines were not shown.
+  void finish_run(const char* verb) {
+    if (!progress_) return;
+    progress_->clear();
+    if (options_.quiet || !suppressed_) return;
+    std::ostringstream s;
+    s << "grainshape: " << verb << ' ' << particles_ << (particles_ == 1 ? " particle" : " particles") << " from "
+      << options_.files.size() << (options_.files.size() == 1 ? " input" : " inputs") << " in "
+      << number(progress_->elapsed()) << " s";
+    if (log_ && log_->resumed() > 0) s << " (" << log_->resumed() << " resumed from " << options_.jsonl_path << ")";
+    s << ": " << (particles_ - failures_) << " ok, " << failures_ << " failed";
+    if (unread_ > 0) s << "; " << unread_ << (unread_ == 1 ? " input" : " inputs") << " could not be read";
+    s << '\n';
+    std::cerr << s.str();
   }
 
   [[nodiscard]] bool failed() const { return failed_; }
@@ -149,7 +216,10 @@ private:
   Json render(const ParticleAnalysis& a) {
     const std::string message = a.ok() ? std::string() : with_source(a.label(), a.error);
     Json entry = Json::parse(particle_json(a, analysis_, message));
-    if (a.check && a.reoriented && (a.mass || a.form)) warn_reoriented(a);
+    if (a.check && a.reoriented && (a.mass || a.form)) {
+      progress_->clear();
+      warn_reoriented(a);
+    }
     std::string note;
     if (a.form && a.form->from_vertices) {
       note = ", form from the vertices only (hull V=" + number(a.form->hull.volume) + ")" + form_summary(*a.form);
@@ -165,10 +235,9 @@ private:
       note = ", form not characterised (the enclosed volume is not positive; --strict)";
     }
     if (!a.ok()) {
-      doc_["errors"].push_back(Json{{"source", a.source}, {"message", message}});
+      progress_->clear();
       report_error(message);
-      failed_ = true;
-    } else {
+    } else if (lines_) {
       std::cerr << summary(a) << note << '\n';
     }
     return entry;
@@ -205,6 +274,7 @@ private:
       entry["curvature"]["file"] = path;
     } catch (const std::exception& e) {
       entry["curvature"]["file_error"] = e.what();
+      progress_->clear();
       report_error(e.what()); // a requested output that could not be written fails the run
       failed_ = true;
     }
@@ -273,6 +343,11 @@ private:
   const InfoOptions& options_;
   const RoundnessCommandOptions* roundness_;
   ParticleAnalysisOptions analysis_;
+  static constexpr std::size_t few_ = 20; ///< up to this many particles (and inputs), a line per particle
+  std::optional<JsonlLog> log_;
+  std::optional<Progress> progress_;
+  bool lines_ = true, suppressed_ = false;
+  std::size_t particles_ = 0, failures_ = 0, unread_ = 0; ///< particles, failed particles, unreadable inputs
   int curvature_files_ = 0;
   Json doc_;
   bool failed_ = false;
@@ -287,7 +362,7 @@ bool write_json(const Json& doc, const std::string& path) {
       report_error("cannot write the JSON report to stdout");
       return false;
     }
-  } else if (!write_text(path, text)) {
+  } else if (!write_text_atomic(path, text)) {
     report_error(path + ": cannot write the JSON report: " + std::strerror(errno));
     return false;
   }
@@ -421,9 +496,33 @@ bool parse_methods(const std::vector<std::string>& names, const char* option, Me
 
 } // namespace
 
+/// The particles of every input through `report` (JSONL log, jobs, progress); false when the run could
+/// not start or its log could not be written (reported).
+bool run_all(InfoReport& report, const InfoOptions& options, const char* verb) {
+  try {
+    report.start_run();
+    for (const std::string& path : options.files) report.add_file(path);
+  } catch (const IOError& e) {
+    report_error(e.what());
+    return false;
+  }
+  report.finish_run(verb);
+  return true;
+}
+
+/// --resume needs --jsonl.
+bool check_run_options(const InfoOptions& options) {
+  if (options.resume && options.jsonl_path.empty()) {
+    report_error("--resume needs --jsonl PATH (the log of the run to resume)");
+    return false;
+  }
+  return true;
+}
+
 int run_info(const InfoOptions& options) {
+  if (!check_run_options(options)) return exit_usage;
   InfoReport report(options);
-  for (const std::string& path : options.files) report.add_file(path);
+  if (!run_all(report, options, "checked")) return exit_input;
   if (!write_json(report.document(), options.json_path)) return exit_input;
   return report.failed() ? exit_input : exit_success;
 }
@@ -455,11 +554,12 @@ int run_characterise(const CharacteriseCommandOptions& options) {
     }
   }
 
+  if (!check_run_options(options.info)) return exit_usage;
   InfoReport report(options.info, &co, &options.roundness);
   report.set_roughness(options.roughness_patch, options.roughness_cutoff);
-  for (const std::string& path : options.info.files) report.add_file(path);
+  if (!run_all(report, options.info, "characterised")) return exit_input;
   bool ok = write_json(report.document(), options.info.json_path);
-  if (!options.csv_path.empty() && !write_text(options.csv_path, csv_text(report.document(), csv_columns(co, options.roundness.enabled)))) {
+  if (!options.csv_path.empty() && !write_text_atomic(options.csv_path, csv_text(report.document(), csv_columns(co, options.roundness.enabled)))) {
     report_error(options.csv_path + ": cannot write the CSV table: " + std::strerror(errno));
     ok = false;
   }

@@ -30,6 +30,11 @@ struct InfoOptions {
   /// surface keeps its negative volume and is not characterised, a surface bounding no solid gets no form.
   bool strict = false;
   std::string json_path;           ///< empty = JSON to stdout
+  int jobs = 0;                    ///< --jobs: particles in parallel; 0 = every core, 1 = serial
+  std::string jsonl_path;          ///< --jsonl: one JSON object per particle, appended as each finishes
+  bool resume = false;             ///< --resume: skip the particles jsonl_path already holds
+  bool quiet = false;              ///< --quiet: no progress bar, per-particle or summary lines
+  bool verbose = false;            ///< --verbose: a summary line per particle even for large runs
   /// Images, tetrahedral meshes, point clouds (imaging module): --voxel-size, --min-voxels, --labels,
   /// --reconstruction, --neighbours (inputs.h).
   InputOptions input;

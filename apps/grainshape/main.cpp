@@ -54,6 +54,14 @@ int run(int argc, char** argv) {
                   "Do not reverse a closed surface wound inward (its volume stays negative, no form), and give a "
                   "surface that bounds no solid no form from its vertices");
     cmd->add_option("--json", info.json_path, "Write the JSON report to this file instead of stdout");
+    cmd->add_option("--jobs,-j", info.jobs, "Particles analysed in parallel (default 0 = every core; 1 = serial); output identical for any value")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--jsonl", info.jsonl_path,
+                    "Append one JSON object per particle to this file as each finishes (in input order), with its key");
+    cmd->add_flag("--resume", info.resume,
+                  "With --jsonl: keep the particles an earlier run of the same command already wrote and do the rest");
+    cmd->add_flag("--quiet,-q", info.quiet, "No progress bar, per-particle or summary lines (warnings and errors still)");
+    cmd->add_flag("--verbose,-v", info.verbose, "A summary line per particle even for large runs");
     add_input_options(cmd, info.input); // images, tetrahedral meshes, point clouds (inputs.h)
   };
 

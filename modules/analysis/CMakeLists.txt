@@ -2,8 +2,10 @@
 # properties, hull, form, curvature, roundness, angularity, roughness), each shared piece computed once.
 # No CGAL here: it only calls the modules below it. nlohmann-json renders the JSON (header-only, private).
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED) # the parallel, in-order sample pipeline (src/analyse_sample.cpp)
 grainshape_add_module(NAME analysis
   SOURCES
     src/analyse_particle.cpp
     src/particle_json.cpp
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+    src/analyse_sample.cpp
+  PRIVATE_LIBS nlohmann_json::nlohmann_json TBB::tbb)

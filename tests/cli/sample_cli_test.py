@@ -1,0 +1,143 @@
+"""Runs over many particles: --jobs, --jsonl, --resume, progress and summary lines; one ctest test per case.
+
+usage: sample_cli_test.py BINARY DATA_DIR WORK_DIR CASE — the helpers and exit codes of cli_test.py. The
+sample is examples/images/synthetic_sample.mhd (216 synthetic grains, made by make_synthetic_sample.py).
+"""
+
+import filecmp
+import json
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cli_test as t  # noqa: E402  (reads BINARY, DATA, WORK from sys.argv like this script)
+
+check, run = t.check, t.run
+WORK = t.WORK
+SAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "images", "synthetic_sample.mhd")
+# 40 grains, the costly inscribed sphere and roundness off: about 0.1 s per grain on one core.
+LABELS = ",".join(str(i) for i in range(1, 41))
+FAST = ["characterise", SAMPLE, "--labels", LABELS, "--no-roundness", "--no-inscribed-sphere"]
+
+
+def outputs(d, *extra, jobs="2", expect=0, jsonl=True):
+    os.makedirs(d, exist_ok=True)
+    args = [*FAST, "--jobs", jobs, "--json", os.path.join(d, "r.json"), "--csv", os.path.join(d, "r.csv"), *extra]
+    if jsonl:
+        args += ["--jsonl", os.path.join(d, "r.jsonl")]
+    return run(*args, expect=expect)
+
+
+def same_files(a, b, names=("r.json", "r.csv", "r.jsonl")):
+    for name in names:
+        check(filecmp.cmp(os.path.join(a, name), os.path.join(b, name), shallow=False),
+              f"{name} differs between {a} and {b}")
+
+
+def test_jobs_identical():
+    p1 = outputs(os.path.join(WORK, "j1"), jobs="1")
+    p2 = outputs(os.path.join(WORK, "j2"), jobs="2")
+    same_files(os.path.join(WORK, "j1"), os.path.join(WORK, "j2"))
+    untimed = [re.sub(r" in [0-9.e+-]+ s", " in T s", p.stderr) for p in (p1, p2)]
+    check(untimed[0] == untimed[1], f"stderr differs beyond the elapsed time: {untimed}")
+    doc = json.load(open(os.path.join(WORK, "j1", "r.json")))
+    check(len(doc["particles"]) == 40, f"{len(doc['particles'])} particles, expected 40")
+    check([p["name"] for p in doc["particles"]] == [f"label {i}" for i in range(1, 41)], "not in input order")
+    lines = open(os.path.join(WORK, "j1", "r.jsonl")).read().splitlines()
+    check(len(lines) == 40, f"{len(lines)} JSONL lines")
+    for line, p in zip(lines, doc["particles"]):
+        rec = json.loads(line)
+        key = rec.pop("key")
+        check(key["source"] == p["source"] and key["name"] == p["name"] and len(key["hash"]) == 16, f"bad key {key}")
+        check(rec == p, f"the JSONL record of {p['name']} differs from its JSON entry")
+    # 40 particles: no per-particle lines, one summary line with the counts
+    check(p1.stderr.count("\n") == 1 and "characterised 40 particles from 1 input" in p1.stderr and "40 ok, 0 failed"
+          in p1.stderr, f"unexpected stderr: {p1.stderr}")
+    v = run(*FAST, "--verbose", expect=0)
+    check(v.stderr.count("[label") == 40, "--verbose: not a line per particle")
+    q = run(*FAST, "--quiet", "--json", os.path.join(WORK, "q.json"), expect=0)
+    check(q.stderr == "", f"--quiet printed: {q.stderr}")
+
+
+def test_kill_and_resume():
+    # all 216 grains; each run is killed once it has logged a random number of particles (so the kill
+    # lands mid-run, at any moment of a record's writing), twice, and then resumed to the end
+    every = ["characterise", SAMPLE, "--no-roundness", "--no-inscribed-sphere", "--jobs", "2"]
+
+    def args(d):
+        return [*every, "--json", os.path.join(d, "r.json"), "--csv", os.path.join(d, "r.csv"),
+                "--jsonl", os.path.join(d, "r.jsonl")]
+
+    ref = os.path.join(WORK, "ref")
+    os.makedirs(ref)
+    run(*args(ref), expect=0)
+    for seed in (1, 2, 3):
+        d = os.path.join(WORK, f"killed{seed}")
+        os.makedirs(d)
+        rng = random.Random(seed)
+        log = os.path.join(d, "r.jsonl")
+        kills = 0
+        for attempt in range(3):
+            p = subprocess.Popen([t.BINARY, *args(d)] + (["--resume"] if attempt else []), stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL)
+            if attempt < 2:
+                target = rng.randint(5, 200)
+                while p.poll() is None:
+                    if os.path.exists(log) and open(log, "rb").read().count(b"\n") >= target:
+                        time.sleep(rng.uniform(0, 0.05))
+                        p.send_signal(signal.SIGKILL)
+                        kills += 1
+                        break
+                    time.sleep(0.005)
+            p.wait(timeout=300)
+        check(p.returncode == 0, f"the resumed run exited with {p.returncode}")
+        check(kills == 2, f"killed {kills} times, expected 2")
+        same_files(ref, d)
+
+
+def test_torn_and_foreign_lines():
+    d = os.path.join(WORK, "torn")
+    outputs(d, jobs="2")
+    ref = open(os.path.join(d, "r.jsonl"), "rb").read()
+    lines = ref.split(b"\n")
+    # the last record half written (no newline), then a line that is not JSON after 30 good ones
+    for tail in (lines[29][: len(lines[29]) // 2], b"{not json\n"):
+        with open(os.path.join(d, "r.jsonl"), "wb") as f:
+            f.write(b"\n".join(lines[:29]) + b"\n" + tail)
+        p = outputs(d, "--resume", jobs="2")
+        check(open(os.path.join(d, "r.jsonl"), "rb").read() == ref, "the torn line was not redone exactly")
+        check("29 resumed" in p.stderr, f"expected 29 resumed records: {p.stderr}")
+
+
+def test_resume_usage():
+    p = run(*FAST, "--resume", expect=1)
+    check("--jsonl" in p.stderr, f"no hint at --jsonl: {p.stderr}")
+    p = run(*FAST, "--jsonl", os.path.join(WORK, "no", "such", "dir", "r.jsonl"), expect=2)
+    check("r.jsonl" in p.stderr, f"the message does not name the file: {p.stderr}")
+
+
+def test_bad_input_in_sample():
+    d = os.path.join(WORK, "bad")
+    os.makedirs(d)
+    bad = os.path.join(d, "garbage.stl")
+    with open(bad, "w") as f:
+        f.write("solid x\n facet normal 0 0 1\n oops\n")
+    files = [t.CUBE, bad, t.OPEN_CUBE] * 8  # 24 inputs: many, so no per-particle lines
+    p = run("info", *files, "--jsonl", os.path.join(d, "r.jsonl"), "--json", os.path.join(d, "r.json"), expect=2)
+    doc = json.load(open(os.path.join(d, "r.json")))
+    check(len(doc["errors"]) == 8 and len(doc["particles"]) == 16, "one bad file cost other particles")
+    check("16 ok, 0 failed; 8 inputs could not be read" in p.stderr, f"no failure count: {p.stderr}")
+    first = open(os.path.join(d, "r.jsonl")).read()
+    p = run("info", *files, "--jsonl", os.path.join(d, "r.jsonl"), "--json", os.path.join(d, "r2.json"), "--resume",
+            expect=2)
+    check(open(os.path.join(d, "r.jsonl")).read() == first, "resuming a finished run changed its log")
+    check(json.load(open(os.path.join(d, "r2.json"))) == doc, "resumed report differs")
+
+
+if __name__ == "__main__":
+    sys.exit(t.main(globals()))
