@@ -1,5 +1,6 @@
 // grainshape command-line tool: parses the command line and dispatches to commands.cpp.
 #include "commands.h"
+#include "report_command.h"
 #include "inputs.h"
 #ifdef GRAINSHAPE_HAVE_CLUMP // clump module
 #include "clump_command.h"
@@ -125,6 +126,16 @@ int run(int argc, char** argv) {
       ->check(finite_positive());
 #endif
 
+  ReportOptions report;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "Sample statistics, class counts, grading curve and charts of characterise results (JSON or JSONL)");
+  report_cmd->add_option("results", report.inputs, "characterise --json reports or --jsonl logs; each file is a series")
+      ->required();
+  report_cmd->add_option("--out", report.out_dir, "Folder to write (created): summary.json, summary.csv, SVG charts")
+      ->required();
+  report_cmd->add_option("--dims", report.dims,
+                         "Dimension source of the sizes and charts (default: the first in each file, e.g. min_volume)");
+
   ConvertOptions convert;
   CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to another format");
   convert_cmd->add_option("input", convert.input, "Input mesh, labelled image, tetrahedral mesh or point cloud")->required();
@@ -170,6 +181,7 @@ int run(int argc, char** argv) {
   }
 
   if (list_formats || formats_cmd->parsed()) return run_formats();
+  if (report_cmd->parsed()) return run_report(report);
   if (info_cmd->parsed()) {
     info.self_intersections = !no_self_intersections;
     return run_info(info);

@@ -8,4 +8,5 @@ grainshape_add_module(NAME analysis
     src/analyse_particle.cpp
     src/particle_json.cpp
     src/analyse_sample.cpp
+    src/sample_statistics.cpp
   PRIVATE_LIBS nlohmann_json::nlohmann_json TBB::tbb)

@@ -139,5 +139,55 @@ def test_bad_input_in_sample():
     check(json.load(open(os.path.join(d, "r2.json"))) == doc, "resumed report differs")
 
 
+def test_report():
+    # two series (a JSON report and a JSONL log of other grains); the statistics recomputed here
+    d = os.path.join(WORK, "rep")
+    outputs(d, jobs="2")
+    run("characterise", SAMPLE, "--labels", "41,42,43,44,45,46", "--no-roundness", "--no-inscribed-sphere", "--jsonl",
+        os.path.join(d, "b.jsonl"), "--json", os.path.join(d, "b.json"), expect=0)
+    out = os.path.join(d, "report")
+    p = run("report", os.path.join(d, "r.json"), os.path.join(d, "b.jsonl"), "--out", out, expect=0)
+    check("46 particles in 2 series" in p.stderr, f"unexpected stderr: {p.stderr}")
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    check([s["name"] for s in summary["series"]] == ["r", "b"], "series names")
+    doc = json.load(open(os.path.join(d, "r.json")))
+    conv = sorted(q["convexity"] for q in doc["particles"])
+    st = summary["series"][0]["indices"]["convexity"]
+    n = len(conv)
+    mean = sum(conv) / n
+    sd = (sum((x - mean) ** 2 for x in conv) / (n - 1)) ** 0.5
+
+    def quantile(v, q):  # Hyndman & Fan definition 7
+        h = (len(v) - 1) * q
+        lo = int(h)
+        return v[lo] + (h - lo) * (v[min(lo + 1, len(v) - 1)] - v[lo])
+
+    check(st["count"] == 40 and abs(st["mean"] - mean) < 1e-12 and abs(st["sd"] - sd) < 1e-12, f"convexity summary {st}")
+    for key, q in (("p05", 0.05), ("p25", 0.25), ("p50", 0.5), ("p90", 0.9)):
+        check(abs(st[key] - quantile(conv, q)) < 1e-12, f"convexity {key}")
+    counts = {}
+    for q in doc["particles"]:
+        c = q["form"]["min_volume"]["zingg"]["class"]
+        counts[c] = counts.get(c, 0) + 1
+    got = {k: v["count"] for k, v in summary["series"][0]["classes"]["form.min_volume.zingg"].items()}
+    check(got == counts, f"Zingg counts {got} != {counts}")
+    # grading: mass-weighted percent passing at the sieve size sqrt((S^2 + I^2)/2)
+    sizes = sorted(((((q["form"]["min_volume"]["dimensions"][0] ** 2 + q["form"]["min_volume"]["dimensions"][1] ** 2) / 2)
+                     ** 0.5, q["mass"]) for q in doc["particles"]))
+    total = sum(m for _, m in sizes)
+    g = summary["series"][0]["grading"]
+    check(abs(g["passing"][0] - 100 * sizes[0][1] / total) < 1e-9 and g["passing"][-1] == 100, "grading passing")
+    check(g["size"][0] == sizes[0][0], "grading sizes")
+    check(g["D10"] <= g["D30"] <= g["D50"] <= g["D60"] and abs(g["Cu"] - g["D60"] / g["D10"]) < 1e-12, "D values")
+    for name in ("zingg.svg", "angelidakis_ternary.svg", "sneed_folk_ternary.svg", "grading.svg", "sphericity.svg"):
+        text = open(os.path.join(out, name)).read()
+        check(text.startswith("<svg") and text.count("<circle") + text.count("<polyline") >= 2, f"{name} is empty")
+    # the same input twice gives the same bytes
+    run("report", os.path.join(d, "r.json"), os.path.join(d, "b.jsonl"), "--out", out + "2", expect=0)
+    for name in os.listdir(out):
+        check(filecmp.cmp(os.path.join(out, name), os.path.join(out + "2", name), shallow=False), f"{name} differs")
+    run("report", os.path.join(d, "r.csv"), "--out", out + "3", expect=2)
+
+
 if __name__ == "__main__":
     sys.exit(t.main(globals()))

@@ -1,0 +1,282 @@
+#include "report_command.h"
+
+#include "commands.h"
+#include "sample_plots.h"
+#include "sample_run.h"
+#include "svg_chart.h"
+
+#include "grainshape/analysis/sample_statistics.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+namespace grainshape::cli {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct Series {
+  std::string name, source;
+  std::vector<Json> particles; ///< without errors
+  std::size_t errors = 0;
+};
+
+/// Subtrees that hold no per-particle index (positions, frames, tensors, provenance, lists).
+bool skipped_key(const std::string& k) {
+  static const char* const skip[] = {"bbox", "centroid", "inertia_tensor", "principal_inertia", "principal_axes",
+                                     "repair", "image", "tet_mesh", "point_cloud", "corner_list", "center", "axes",
+                                     "eigenvectors", "skipped", "key", "H", "K", "k1", "k2"};
+  for (const char* s : skip)
+    if (k == s) return true;
+  return false;
+}
+
+/// Every finite number of a particle's JSON by dotted path (arrays are left out except [S, I, L]).
+void flatten(const Json& j, const std::string& prefix, std::map<std::string, double>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (skipped_key(it.key())) continue;
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    const Json& v = it.value();
+    if (v.is_object()) {
+      flatten(v, path, out);
+    } else if (v.is_number() && !v.is_boolean()) {
+      out[path] = v.get<double>();
+    } else if (it.key() == "dimensions" && v.is_array() && v.size() == 3) {
+      out[path + ".S"] = v[0].get<double>();
+      out[path + ".I"] = v[1].get<double>();
+      out[path + ".L"] = v[2].get<double>();
+    }
+  }
+}
+
+/// Check counts, flags and bookkeeping that are not shape indices.
+bool index_path(const std::string& p) {
+  static const char* const not_indices[] = {"vertices", "faces", "edges", "components", "genus", "euler_characteristic",
+                                            "boundary_edges", "non_manifold_edges", "non_manifold_vertices",
+                                            "inconsistent_edges", "isolated_vertices", "degenerate_faces",
+                                            "duplicate_vertices", "duplicate_faces", "self_intersections"};
+  for (const char* s : not_indices)
+    if (p == s) return false;
+  return p.find(".iterations") == std::string::npos && p.find("corners") != 0;
+}
+
+Series read_series(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the results");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Series s;
+  s.source = path;
+  s.name = std::filesystem::path(path).stem().string();
+  auto add = [&](Json p) {
+    if (p.contains("source_error")) {
+      ++s.errors;
+      return;
+    }
+    p.erase("key");
+    if (p.contains("error")) {
+      ++s.errors;
+      return;
+    }
+    s.particles.push_back(std::move(p));
+  };
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  Json doc;
+  bool whole = false;
+  try {
+    doc = Json::parse(text);
+    whole = doc.is_object() && doc.contains("particles");
+  } catch (const std::exception&) {
+  }
+  if (whole) {
+    for (const Json& p : doc["particles"]) add(p);
+  } else if (first != std::string::npos && text[first] == '{') { // JSONL: one record per line
+    std::istringstream lines(text);
+    std::string line;
+    std::size_t number = 0;
+    while (std::getline(lines, line)) {
+      ++number;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        add(Json::parse(line));
+      } catch (const std::exception& e) {
+        throw std::runtime_error(path + ": line " + std::to_string(number) + " is not JSON (" + e.what() + ")");
+      }
+    }
+  } else {
+    throw std::runtime_error(path + ": not a characterise JSON report or JSONL log");
+  }
+  return s;
+}
+
+Json summary_json(const ValueSummary& v) {
+  auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  return Json{{"count", v.count}, {"mean", num(v.mean)}, {"sd", num(v.sd)}, {"min", num(v.min)},
+              {"p05", num(v.p05)}, {"p10", num(v.p10)}, {"p25", num(v.p25)}, {"p50", num(v.p50)},
+              {"p75", num(v.p75)}, {"p90", num(v.p90)}, {"p95", num(v.p95)}, {"max", num(v.max)}};
+}
+
+std::string csv_number(const Json& v) { return v.is_null() ? std::string() : v.dump(); }
+
+} // namespace
+
+int run_report(const ReportOptions& o) {
+  std::vector<Series> series;
+  try {
+    for (const std::string& p : o.inputs) series.push_back(read_series(p));
+  } catch (const std::exception& e) {
+    std::cerr << "grainshape: " << e.what() << '\n';
+    return exit_input;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::cerr << "grainshape: " << o.out_dir << ": cannot create the report folder: " << ec.message() << '\n';
+    return exit_input;
+  }
+  Json doc;
+  doc["grainshape_version"] = version();
+  doc["series"] = Json::array();
+  std::string csv = "series,quantity,count,mean,sd,min,p05,p10,p25,p50,p75,p90,p95,max\n";
+  std::vector<PointSeries> zingg, angelidakis, sneed_folk, sphericity, convexity, wadell, angularity;
+  LineChart grading{"Grading curve (mass passing)", "sieve size", "percent passing", true, {}};
+  for (const Series& s : series) {
+    // The dimension source: --dims, else the first "form" entry of the first particle.
+    std::string source = o.dims;
+    if (source.empty())
+      for (const Json& p : s.particles)
+        if (p.contains("form") && !p["form"].empty()) {
+          source = p["form"].begin().key();
+          break;
+        }
+    std::map<std::string, std::vector<double>> values;
+    std::map<std::string, std::map<std::string, std::size_t>> classes;
+    std::vector<double> sizes, masses;
+    PointSeries z{s.name, {}, {}}, a{s.name, {}, {}}, sf{s.name, {}, {}}, sp{s.name, {}, {}}, cv{s.name, {}, {}},
+        wd{s.name, {}, {}}, an{s.name, {}, {}};
+    for (const Json& p : s.particles) {
+      std::map<std::string, double> flat;
+      flatten(p, "", flat);
+      if (flat.count("volume") && flat["volume"] > 0) flat["d_eq"] = std::cbrt(6 * flat["volume"] / std::numbers::pi);
+      if (p.contains("form"))
+        for (auto it = p["form"].begin(); it != p["form"].end(); ++it) {
+          const Json& f = it.value();
+          if (!f.contains("dimensions")) continue;
+          const double S = f["dimensions"][0].get<double>(), I = f["dimensions"][1].get<double>(),
+                       L = f["dimensions"][2].get<double>();
+          const std::string base = "form." + it.key();
+          try {
+            flat[base + ".sieve_size"] = sieve_size(S, I);
+          } catch (const std::exception&) {
+          }
+          for (const char* c : {"zingg", "angelidakis"})
+            if (f.contains(c) && f[c].contains("class")) ++classes[base + "." + c][f[c]["class"].get<std::string>()];
+          if (f.contains("sneed_folk_class")) ++classes[base + ".sneed_folk"][f["sneed_folk_class"].get<std::string>()];
+          const Json& ag = f["angelidakis"];
+          const RefinedFormClass rc = refined_form_class(ag["flatness"].get<double>(), ag["elongation"].get<double>(),
+                                                         ag["compactness"].get<double>());
+          ++classes[base + ".refined"][to_string(rc)];
+          if (it.key() == source) {
+            z.x.push_back(I / L);
+            z.y.push_back(S / I);
+            a.x.push_back(ag["flatness"].get<double>());
+            a.y.push_back(ag["elongation"].get<double>());
+            const double r = L > S ? (L - I) / (L - S) : 0.5;
+            sf.y.push_back(S / L);
+            sf.x.push_back(r * (1 - S / L));
+            if (flat.count(base + ".sieve_size")) {
+              sizes.push_back(flat[base + ".sieve_size"]);
+              masses.push_back(flat.count("mass") ? flat["mass"] : flat.count("volume") ? flat["volume"] : NAN);
+            }
+          }
+        }
+      for (const auto& [k, v] : flat)
+        if (index_path(k)) values[k].push_back(v);
+      auto get = [&](const char* k) { return flat.count(k) ? flat[k] : NAN; };
+      sp.x.push_back(get("sphericity_wadell"));
+      cv.x.push_back(get("convexity"));
+      wd.x.push_back(get("roundness.wadell"));
+      an.x.push_back(get("roundness.angularity_kong_fonseca"));
+    }
+    Json js;
+    js["name"] = s.name;
+    js["source"] = s.source;
+    js["particles"] = s.particles.size();
+    js["errors"] = s.errors;
+    js["dimension_source"] = source;
+    Json indices = Json::object();
+    for (const auto& [k, v] : values) {
+      const ValueSummary vs = summarise_values(v);
+      indices[k] = summary_json(vs);
+      csv += csv_field(s.name) + "," + csv_field(k);
+      for (auto it = indices[k].begin(); it != indices[k].end(); ++it) csv += "," + csv_number(it.value());
+      csv += "\n";
+    }
+    js["indices"] = std::move(indices);
+    Json cls = Json::object();
+    for (const auto& [system, counts] : classes) {
+      std::size_t total = 0;
+      for (const auto& [name, n] : counts) total += n;
+      Json c = Json::object();
+      for (const auto& [name, n] : counts)
+        c[name] = Json{{"count", n}, {"fraction", static_cast<double>(n) / static_cast<double>(total)}};
+      cls[system] = std::move(c);
+    }
+    js["classes"] = std::move(cls);
+    std::vector<double> gs, gm;
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+      if (std::isfinite(sizes[i]) && sizes[i] > 0 && std::isfinite(masses[i]) && masses[i] > 0) {
+        gs.push_back(sizes[i]);
+        gm.push_back(masses[i]);
+      }
+    if (!gs.empty()) {
+      const GradingCurve g = grading_curve(gs, gm);
+      auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+      js["grading"] = Json{{"size", g.size}, {"passing", g.passing}, {"D10", num(g.D10)}, {"D30", num(g.D30)},
+                           {"D50", num(g.D50)}, {"D60", num(g.D60)}, {"Cu", num(g.Cu)}, {"Cc", num(g.Cc)}};
+      grading.series.push_back({s.name, g.size, g.passing, 0, false});
+    }
+    doc["series"].push_back(std::move(js));
+    zingg.push_back(std::move(z));
+    angelidakis.push_back(std::move(a));
+    sneed_folk.push_back(std::move(sf));
+    sphericity.push_back(std::move(sp));
+    convexity.push_back(std::move(cv));
+    wadell.push_back(std::move(wd));
+    angularity.push_back(std::move(an));
+  }
+  const std::filesystem::path dir(o.out_dir);
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"summary.json", doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"},
+      {"summary.csv", csv},
+      {"zingg.svg", zingg_svg(zingg, "Zingg diagram")},
+      {"angelidakis_ternary.svg",
+       ternary_svg(angelidakis, "Angelidakis et al. (2022) form", {"flat", "elongated", "compact"}, "angelidakis")},
+      {"sneed_folk_ternary.svg",
+       ternary_svg(sneed_folk, "Sneed & Folk (1958) form", {"elongate", "compact", "platy"}, "sneed_folk")},
+      {"sphericity.svg", histogram_svg(sphericity, "Wadell sphericity", "sphericity", 0, 1, 20)},
+      {"convexity.svg", histogram_svg(convexity, "Convexity", "V / V_hull", 0, 1, 20)},
+      {"roundness.svg", histogram_svg(wadell, "Wadell roundness", "roundness", 0, 1, 20)},
+      {"angularity.svg", histogram_svg(angularity, "Kong-Fonseca angularity", "angularity", 0, 1, 20)},
+      {"grading.svg", to_svg(grading)}};
+  for (const auto& [name, text] : files)
+    if (!write_text_atomic((dir / name).string(), text)) {
+      std::cerr << "grainshape: " << (dir / name).string() << ": cannot write the report\n";
+      return exit_input;
+    }
+  std::size_t n = 0;
+  for (const Series& s : series) n += s.particles.size();
+  std::cerr << "grainshape: report of " << n << " particles in " << series.size()
+            << (series.size() == 1 ? " series" : " series") << " -> " << o.out_dir << " (summary.json, summary.csv, "
+            << files.size() - 2 << " charts)\n";
+  return exit_success;
+}
+
+} // namespace grainshape::cli

@@ -1,0 +1,19 @@
+#pragma once
+/// \file report_command.h
+/// `grainshape report RESULTS... --out DIR`: sample statistics, class counts, size and grading, and their
+/// charts, from the JSON or JSONL results of `characterise` (each input file is one series).
+
+#include <string>
+#include <vector>
+
+namespace grainshape::cli {
+
+struct ReportOptions {
+  std::vector<std::string> inputs; ///< characterise --json documents or --jsonl logs
+  std::string out_dir;             ///< created; summary.json, summary.csv and the SVG charts
+  std::string dims;                ///< the dimension source of sizes and charts (default: each file's first)
+};
+
+int run_report(const ReportOptions& options);
+
+} // namespace grainshape::cli
