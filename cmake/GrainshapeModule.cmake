@@ -9,7 +9,8 @@ function(grainshape_add_module)
   set(t grainshape_${ARG_NAME})
   add_library(${t} ${ARG_SOURCES})
   add_library(grainshape::${ARG_NAME} ALIAS ${t})
-  set_target_properties(${t} PROPERTIES EXPORT_NAME ${ARG_NAME}
+  # Installed libraries find the modules they need beside themselves, wherever the prefix is.
+  set_target_properties(${t} PROPERTIES EXPORT_NAME ${ARG_NAME} INSTALL_RPATH "$ORIGIN"
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_compile_features(${t} PUBLIC cxx_std_20)
   target_include_directories(${t} PUBLIC

@@ -23,14 +23,38 @@ endfunction()
 
 if(TARGET grainshape::core)
   add_subdirectory(core)
-  # Install the package into the build tree, then configure, build and run tests/consumer against it.
-  add_test(NAME consumer_find_package
-    COMMAND ${CMAKE_COMMAND}
-      -DBUILD_DIR=${PROJECT_BINARY_DIR}
-      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-      -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer
-      -DGENERATOR=${CMAKE_GENERATOR}
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  # Install the package into the build tree, then configure, build and run tests/consumer against it,
+  # asking for one module only: form, export, analysis (each brings in the modules it needs).
+  foreach(component form export analysis)
+    if(TARGET grainshape::${component})
+      set(name consumer_find_package_${component})
+      if(component STREQUAL "form")
+        set(name consumer_find_package) # the historical name
+      endif()
+      add_test(NAME ${name}
+        COMMAND ${CMAKE_COMMAND}
+          -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_${component}
+          -DGENERATOR=${CMAKE_GENERATOR}
+          -DCOMPONENT=${component}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+      set_tests_properties(${name} PROPERTIES LABELS packaging)
+    endif()
+  endforeach()
+  # A static build of core and form (its own build tree, from the same sources), installed and consumed:
+  # the package config must find the private libraries the archives name (CGAL, assimp).
+  if(BUILD_SHARED_LIBS)
+    add_test(NAME consumer_find_package_static
+      COMMAND ${CMAKE_COMMAND}
+        -DSTATIC_FROM=${PROJECT_SOURCE_DIR} -DMODULES=core,form
+        -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+        -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_static
+        -DGENERATOR=${CMAKE_GENERATOR}
+        -DCOMPONENT=form
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set_tests_properties(consumer_find_package_static PROPERTIES LABELS packaging TIMEOUT 1800)
+  endif()
 endif()
 
 # The shared libraries export no private-namespace symbol (cmake/grainshape_exports.map).
