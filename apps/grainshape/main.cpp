@@ -135,6 +135,9 @@ int run(int argc, char** argv) {
       ->required();
   report_cmd->add_option("--dims", report.dims,
                          "Dimension source of the sizes and charts (default: the first in each file, e.g. min_volume)");
+  bool report_no_meshes = false;
+  report_cmd->add_flag("--no-meshes", report_no_meshes,
+                       "Do not re-read the particles' surfaces for the 3-D view of index.html (boxes and spheres only)");
 
   ConvertOptions convert;
   CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to another format");
@@ -181,7 +184,10 @@ int run(int argc, char** argv) {
   }
 
   if (list_formats || formats_cmd->parsed()) return run_formats();
-  if (report_cmd->parsed()) return run_report(report);
+  if (report_cmd->parsed()) {
+    report.meshes = !report_no_meshes;
+    return run_report(report);
+  }
   if (info_cmd->parsed()) {
     info.self_intersections = !no_self_intersections;
     return run_info(info);

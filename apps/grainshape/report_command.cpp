@@ -1,11 +1,14 @@
 #include "report_command.h"
 
 #include "commands.h"
+#include "inputs.h"
+#include "report_html.h"
 #include "sample_plots.h"
 #include "sample_run.h"
 #include "svg_chart.h"
 
 #include "grainshape/analysis/sample_statistics.h"
+#include "grainshape/fidelity/decimate.h"
 
 #include <nlohmann/json.hpp>
 
@@ -124,6 +127,69 @@ Json summary_json(const ValueSummary& v) {
 }
 
 std::string csv_number(const Json& v) { return v.is_null() ? std::string() : v.dump(); }
+
+/// particles.js: window.GRAINSHAPE_PARTICLES = [ {o: offset, V: [...], F: [...]} or null per table row ].
+/// Each surface is re-read from its source (default reading options) and used only when it has the
+/// vertex count the results report (the same surface); it is decimated to at most 1,000 faces for
+/// display (quadric edge collapse, fidelity/decimate.h) and its coordinates, relative to its centroid,
+/// are written with 5 significant digits.
+/// A relative source is looked for from the working directory, then beside the results file it came from.
+std::string particle_meshes(const std::vector<ReportParticle>& rows, const std::map<std::string, std::string>& results_dir) {
+  std::map<std::string, std::map<std::string, Mesh>> sources;
+  for (const ReportParticle& r : rows) {
+    const std::string src = r.particle->value("source", "");
+    if (sources.count(src)) continue;
+    auto& meshes = sources[src];
+    try {
+      InputOptions in;
+      in.drop_isolated_vertices = false;
+      std::string path = src;
+      std::error_code ec;
+      if (std::filesystem::path(src).is_relative() && !std::filesystem::exists(src, ec) && results_dir.count(r.series)) {
+        const std::filesystem::path beside = std::filesystem::path(results_dir.at(r.series)) / src;
+        if (std::filesystem::exists(beside, ec)) path = beside.string();
+      }
+      LoadedInput input = load_input(path, in);
+      for (Particle& p : input.particles) meshes[p.name] = std::move(p.mesh);
+    } catch (const std::exception& e) {
+      std::cerr << "grainshape: warning: " << src << ": no 3-D surfaces in the report (" << e.what() << ")\n";
+    }
+  }
+  std::string out = "window.GRAINSHAPE_PARTICLES = [\n";
+  char b[96]; // three %.17g numbers
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Json& p = *rows[i].particle;
+    const auto& meshes = sources[p.value("source", "")];
+    const auto it = meshes.find(p.value("name", ""));
+    std::string entry = "null";
+    if (it != meshes.end() && p.contains("vertices") && it->second.num_vertices() == p["vertices"].get<long>()) {
+      Mesh m = it->second;
+      if (m.num_faces() > 1000) {
+        try {
+          DecimateOptions d;
+          d.target_faces = 1000;
+          d.hausdorff = false;
+          m = decimate(m, d).mesh;
+        } catch (const std::exception&) {
+          // keep the full surface
+        }
+      }
+      const Eigen::RowVector3d o = m.V.colwise().mean();
+      std::string v, f;
+      for (Eigen::Index r = 0; r < m.V.rows(); ++r)
+        for (int k = 0; k < 3; ++k) {
+          std::snprintf(b, sizeof b, "%.5g", m.V(r, k) - o(k));
+          v += (v.empty() ? "" : ",") + std::string(b);
+        }
+      for (Eigen::Index r = 0; r < m.F.rows(); ++r)
+        for (int k = 0; k < 3; ++k) f += (f.empty() ? "" : ",") + std::to_string(m.F(r, k));
+      std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g", o(0), o(1), o(2));
+      entry = std::string("{\"o\":[") + b + "],\"V\":[" + v + "],\"F\":[" + f + "]}";
+    }
+    out += entry + (i + 1 < rows.size() ? ",\n" : "\n");
+  }
+  return out + "];\n";
+}
 
 } // namespace
 
@@ -253,7 +319,7 @@ int run_report(const ReportOptions& o) {
     angularity.push_back(std::move(an));
   }
   const std::filesystem::path dir(o.out_dir);
-  const std::vector<std::pair<std::string, std::string>> files = {
+  std::vector<std::pair<std::string, std::string>> files = {
       {"summary.json", doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"},
       {"summary.csv", csv},
       {"zingg.svg", zingg_svg(zingg, "Zingg diagram")},
@@ -266,6 +332,23 @@ int run_report(const ReportOptions& o) {
       {"roundness.svg", histogram_svg(wadell, "Wadell roundness", "roundness", 0, 1, 20)},
       {"angularity.svg", histogram_svg(angularity, "Kong-Fonseca angularity", "angularity", 0, 1, 20)},
       {"grading.svg", to_svg(grading)}};
+  // The HTML page: the charts inline, the particle table, the 3-D view (report_html.h).
+  std::vector<ReportParticle> rows;
+  for (const Series& s : series)
+    for (const Json& p : s.particles) rows.push_back({s.name, &p});
+  std::vector<std::pair<std::string, std::string>> charts(files.begin() + 2, files.end());
+  std::string first_source = o.dims;
+  for (const Json& js : doc["series"])
+    if (first_source.empty()) first_source = js.value("dimension_source", "");
+  files.emplace_back("index.html", report_html(doc, rows, charts, first_source));
+  std::map<std::string, std::string> results_dir;
+  for (const Series& s : series) results_dir[s.name] = std::filesystem::path(s.source).parent_path().string();
+  files.emplace_back("particles.js", o.meshes ? particle_meshes(rows, results_dir) : "window.GRAINSHAPE_PARTICLES = null;\n");
+  const std::filesystem::path three = "/usr/share/javascript/three/three.min.js"; // Debian libjs-three
+  std::filesystem::copy_file(three, dir / "three.min.js", std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec)
+    std::cerr << "grainshape: warning: " << three.string() << " could not be copied beside the page (" << ec.message()
+              << "): index.html has no 3-D view; install Debian's libjs-three\n";
   for (const auto& [name, text] : files)
     if (!write_text_atomic((dir / name).string(), text)) {
       std::cerr << "grainshape: " << (dir / name).string() << ": cannot write the report\n";
@@ -274,8 +357,8 @@ int run_report(const ReportOptions& o) {
   std::size_t n = 0;
   for (const Series& s : series) n += s.particles.size();
   std::cerr << "grainshape: report of " << n << " particles in " << series.size()
-            << (series.size() == 1 ? " series" : " series") << " -> " << o.out_dir << " (summary.json, summary.csv, "
-            << files.size() - 2 << " charts)\n";
+            << " series -> " << o.out_dir << " (index.html, summary.json, summary.csv, " << charts.size()
+            << " charts): open " << (dir / "index.html").string() << " in a browser\n";
   return exit_success;
 }
 

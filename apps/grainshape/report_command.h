@@ -12,6 +12,7 @@ struct ReportOptions {
   std::vector<std::string> inputs; ///< characterise --json documents or --jsonl logs
   std::string out_dir;             ///< created; summary.json, summary.csv and the SVG charts
   std::string dims;                ///< the dimension source of sizes and charts (default: each file's first)
+  bool meshes = true;              ///< re-read the particles' surfaces for the page's 3-D view (--no-meshes: not)
 };
 
 int run_report(const ReportOptions& options);

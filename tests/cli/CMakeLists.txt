@@ -62,6 +62,11 @@ foreach(case jobs_identical kill_and_resume torn_and_foreign_lines resume_usage 
       $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sample_${case} ${case})
   set_tests_properties(cli.sample_${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300)
 endforeach()
+# The report page in headless Chromium (skipped without chromium).
+add_test(NAME cli.report_in_browser
+  COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+    $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/report_in_browser report_in_browser)
+set_tests_properties(cli.report_in_browser PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 400)
 # `grainshape fidelity` (fidelity module): its own driver, sharing cli_test.py's helpers.
 if(TARGET grainshape::fidelity)
   foreach(case fidelity_sweep fidelity_select fidelity_errors fidelity_match)
