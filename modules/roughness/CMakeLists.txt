@@ -17,6 +17,17 @@ grainshape_add_module(NAME roughness
     src/grid_text.cpp
     src/xyz.cpp
     src/profile_text.cpp
+    src/gwyddion_text.cpp
+    src/al3d.cpp
+    src/sensofar_plu.cpp
+    src/digital_surf_sur.cpp
+    src/nanofocus_nms.cpp
+    src/truemap_tmd.cpp
+    src/frt.cpp
+    src/nanoscope.cpp
+    src/molecular_imaging_mi.cpp
+    src/wyko_opd.cpp
+    src/hfm.cpp
     src/surface_io.cpp
     src/form_removal.cpp
     src/gaussian_filter.cpp
@@ -26,6 +37,7 @@ grainshape_add_module(NAME roughness
     src/roughness_chain.cpp
     src/particle_roughness.cpp
     src/internal/text_io.cpp
+    src/internal/reader_util.cpp
     src/internal/md5.cpp
     src/internal/fft.cpp
   DEPENDS core

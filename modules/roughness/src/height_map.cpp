@@ -75,17 +75,49 @@ Profile row_profile(const HeightMap& map, Eigen::Index i) {
   return p;
 }
 
-double metres_per_unit(const std::string& u) {
+namespace {
+/// The unit with every spelling of the micro sign replaced by "u", trimmed.
+std::string fold_micro(std::string u) {
+  const auto t = u.find_first_not_of(" \t");
+  if (t == std::string::npos) return "";
+  u = u.substr(t, u.find_last_not_of(" \t") - t + 1);
+  for (const char* mu : {"\xC2\xB5", "\xCE\xBC", "\xB5", "\xE6"}) {
+    const std::string m(mu);
+    for (std::size_t p = u.find(m); p != std::string::npos; p = u.find(m)) u.replace(p, m.size(), "u");
+  }
+  return u;
+}
+} // namespace
+
+double metres_per_unit(const std::string& unit) {
+  const std::string u = fold_micro(unit);
   if (u == "m") return 1.0;
-  if (u == "mm") return 1e-3;
-  if (u == "um" || u == "µm" || u == "\xB5m" || u == "micron") return 1e-6;
-  if (u == "nm") return 1e-9;
-  if (u == "pm") return 1e-12;
-  if (u == "A" || u == "Å") return 1e-10;
-  if (u == "cm") return 1e-2;
-  if (u == "in") return 0.0254;
+  if (u == "micron" || u == "microns") return 1e-6;
+  if (u == "A" || u == "\xC3\x85" || u == "\xC5" || u == "Angstrom") return 1e-10;
+  if (u == "in" || u == "inch") return 0.0254;
   if (u == "mil") return 25.4e-6;
+  if (u.size() == 2 && u[1] == 'm') {
+    switch (u[0]) {
+    case 'f': return 1e-15;
+    case 'p': return 1e-12;
+    case 'n': return 1e-9;
+    case 'u': return 1e-6;
+    case 'm': return 1e-3;
+    case 'c': return 1e-2;
+    case 'd': return 1e-1;
+    case 'k': return 1e3;
+    default: break;
+    }
+  }
   return 0.0;
+}
+
+std::string canonical_length_unit(const std::string& unit) {
+  const std::string u = fold_micro(unit);
+  if (metres_per_unit(u) == 0) return unit;
+  if (u == "um" || u == "micron" || u == "microns") return "\xC2\xB5m";
+  if (u == "\xC3\x85" || u == "\xC5" || u == "Angstrom") return "A";
+  return u;
 }
 
 } // namespace grainshape::roughness

@@ -6,8 +6,26 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace grainshape::roughness {
+
+/// What an instrument file says about where the data came from. Every field is empty when the file does
+/// not carry it; readers copy text as written (trimmed), dates as ISO 8601 when the file's date parses.
+struct SurfaceMetadata {
+  std::string format;     ///< file format read, e.g. "Alicona AL3D" (set by every reader)
+  std::string vendor;     ///< instrument maker, e.g. "Bruker", "Sensofar"
+  std::string instrument; ///< instrument model or name, e.g. "Dimension V"
+  std::string software;   ///< writing software and version
+  std::string date;       ///< acquisition date and time
+  std::string channel;    ///< name of the channel read (AFM: "Height", "Phase"; "" if the file has one unnamed)
+  int channel_index = 0;  ///< its index among `channels`
+  std::vector<std::string> channels; ///< names of every channel of the file, in file order
+  std::string comment;    ///< free text of the file (title, description, objective)
+  /// Unit of z when the channel is not a height (an AFM phase in "deg", an amplitude in "V"): z is then in this
+  /// unit and only dx, dy use `units`. Empty for heights (z in `units`).
+  std::string value_unit;
+};
 
 /// Heights, one row per y position and one column per x position (row-major, x fastest, as X3P stores them).
 using HeightGrid = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -24,6 +42,7 @@ struct HeightMap {
   double x0 = 0.0;          ///< x of column 0
   double y0 = 0.0;          ///< y of row 0
   std::string units = "m";  ///< length unit of dx, dy and z ("" = unknown)
+  SurfaceMetadata metadata; ///< where the map came from (readers fill what the file carries)
 
   [[nodiscard]] Eigen::Index rows() const { return z.rows(); }
   [[nodiscard]] Eigen::Index cols() const { return z.cols(); }
@@ -41,6 +60,7 @@ struct Profile {
   /// Positions as the file recorded them (e.g. rounded to the printed decimals), used only by
   /// ProfileOptions::piecewise_linear; empty = x0 + k·dx. Same size as z otherwise.
   Eigen::VectorXd x;
+  SurfaceMetadata metadata; ///< where the profile came from
 
   [[nodiscard]] Eigen::Index size() const { return z.size(); }
   [[nodiscard]] bool has_mask() const { return valid.size() > 0; }
@@ -63,6 +83,12 @@ void validate(const Profile& profile, const std::string& what = "profile");
 [[nodiscard]] Profile row_profile(const HeightMap& map, Eigen::Index i);
 
 /// Factor that converts a length in `unit` to metres ("m", "mm", "um"/"µm", "nm", "pm", "in", "mil"); 0 if unknown.
+/// Any SI prefix (f p n µ m c d k) before "m" is understood, with µ written as "u", "µ" (UTF-8 or Latin-1),
+/// Greek mu or MS-DOS code page 437's 0xE6; also "Å"/"A" and "micron".
 [[nodiscard]] double metres_per_unit(const std::string& unit);
+
+/// The canonical spelling of a length unit ("µm" for every way of writing micrometres, "m", "nm", ...);
+/// `unit` unchanged when it is not a known length unit.
+[[nodiscard]] std::string canonical_length_unit(const std::string& unit);
 
 } // namespace grainshape::roughness

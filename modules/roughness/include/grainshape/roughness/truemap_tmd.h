@@ -1,0 +1,16 @@
+#pragma once
+/// \file truemap_tmd.h
+/// TrueMap / GelSight `.tmd` ("Binary TrueMap Data File v2.0"): 32-byte magic, 24-byte comment, uint32 columns
+/// and rows, float32 lengths and offsets (mm), then float32 heights (mm) row by row, little-endian. Layout after
+/// SurfaceTopography's IO/TMD.py.
+
+#include "grainshape/roughness/height_map.h"
+
+#include <string>
+
+namespace grainshape::roughness {
+
+/// Reads the map into metres. \throw IOError naming the file: bad magic, sizes, truncated data.
+[[nodiscard]] HeightMap read_truemap_tmd(const std::string& path);
+
+} // namespace grainshape::roughness

@@ -1,0 +1,285 @@
+// The instrument-format readers on SurfaceTopography's example files (tests/data/roughness/formats, and the
+// larger ones in ../shared/data/roughness/formats, skipped when absent): grid sizes, physical sizes and RMS
+// heights to the digits SurfaceTopography's own tests state (test/IO/test_<format>.py), metadata and channels.
+#include "test_util.h"
+
+#include "grainshape/core/exceptions.h"
+#include "grainshape/roughness/al3d.h"
+#include "grainshape/roughness/areal_parameters.h"
+#include "grainshape/roughness/digital_surf_sur.h"
+#include "grainshape/roughness/form_removal.h"
+#include "grainshape/roughness/frt.h"
+#include "grainshape/roughness/gwyddion_text.h"
+#include "grainshape/roughness/hfm.h"
+#include "grainshape/roughness/molecular_imaging_mi.h"
+#include "grainshape/roughness/nanofocus_nms.h"
+#include "grainshape/roughness/nanoscope.h"
+#include "grainshape/roughness/profile_parameters.h"
+#include "grainshape/roughness/sensofar_plu.h"
+#include "grainshape/roughness/surface_io.h"
+#include "grainshape/roughness/truemap_tmd.h"
+#include "grainshape/roughness/wyko_opd.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace grainshape::roughness;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+std::string local(const std::string& name) { return roughness_test::test_data("formats/" + name); }
+
+bool have_shared_format(const std::string& name) { return roughness_test::have_shared("formats/" + name); }
+std::string shared(const std::string& name) { return roughness_test::shared_file("formats/" + name); }
+
+/// SurfaceTopography's rms_height_from_area: RMS about the mean of the valid points (our Sq).
+double rms_area(const HeightMap& m) {
+  ArealOptions o;
+  o.autocorrelation = false;
+  return areal_parameters(m, o).Sq;
+}
+
+/// SurfaceTopography's rms_height_from_profile: each line along x minus its own mean, RMS over all points.
+double rms_profile(const HeightMap& m) {
+  double s = 0;
+  long long n = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    double mean = 0;
+    long long k = 0;
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) mean += m.z(i, j), ++k;
+    if (k == 0) continue;
+    mean /= static_cast<double>(k);
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) s += (m.z(i, j) - mean) * (m.z(i, j) - mean), ++n;
+  }
+  return std::sqrt(s / static_cast<double>(n));
+}
+
+HeightMap transposed(const HeightMap& m) {
+  HeightMap t = m;
+  t.z = m.z.transpose();
+  if (m.has_mask()) t.valid = m.valid.transpose();
+  std::swap(t.dx, t.dy);
+  return t;
+}
+
+/// SurfaceTopography's detrend('curvature'): the least-squares quadratic 1, x, y, x², xy, y² removed.
+HeightMap curvature_removed(const HeightMap& m) {
+  FormOptions f;
+  f.type = FormType::Polynomial;
+  f.degree = 2;
+  return remove_form(m, f).residual;
+}
+
+} // namespace
+
+TEST_CASE("Gwyddion text export, English and German headers", "[roughness][formats][gwyddion]") {
+  for (const char* name : {"gwyddion-export-english.txt", "gwyddion-export-german.txt"}) {
+    INFO(name);
+    CHECK(detect_surface_format(local(name)) == "gwyddion-text");
+    const Surface s = read_surface(local(name));
+    REQUIRE(std::holds_alternative<HeightMap>(s));
+    const HeightMap& m = std::get<HeightMap>(s);
+    REQUIRE(m.rows() == 4);
+    REQUIRE(m.cols() == 3);
+    // SurfaceTopography: physical sizes 12.34 µm x 5678.9 nm, heights as in the file (rows = y).
+    CHECK_THAT(m.dx * 3, WithinRel(12.34e-6, 1e-12));
+    CHECK_THAT(m.dy * 4, WithinRel(5678.9e-9, 1e-12));
+    CHECK(m.units == "m");
+    CHECK(m.z(0, 1) == 1.5);
+    CHECK(m.z(1, 2) == -6);
+    CHECK(m.z(3, 0) == 9);
+    CHECK(m.metadata.channel == "My Channel Name");
+    CHECK(m.metadata.format == "Gwyddion text export");
+  }
+}
+
+TEST_CASE("Gwyddion text: matrix-3.txt (ZSensor, 10 µm)", "[roughness][formats][gwyddion]") {
+  if (!have_shared_format("matrix-3.txt")) return;
+  const HeightMap m = read_gwyddion_text(shared("matrix-3.txt"));
+  CHECK(m.metadata.channel == "ZSensor");
+  CHECK_THAT(m.dx * m.cols(), WithinRel(10e-6, 1e-12));
+  CHECK_THAT(m.dy * m.rows(), WithinRel(10e-6, 1e-12));
+  CHECK_THAT(m.z(0, 0), WithinRel(1.8823e-8, 1e-12));
+}
+
+TEST_CASE("Gwyddion text: SI prefixes, the micro sign and a non-length value unit", "[roughness][formats][gwyddion]") {
+  const auto dir = roughness_test::scratch();
+  const std::string p = (dir / "gwy_prefix.txt").string();
+  {
+    std::ofstream f(p);
+    f << "# Kanal: Phase\n# Breite: 2 mm\n# H\xC3\xB6he: 500 \xB5m\n# Value units: deg\n1 2\nNaN 4\n";
+  }
+  const HeightMap m = read_gwyddion_text(p);
+  CHECK_THAT(m.dx, WithinRel(1e-3, 1e-12));
+  CHECK_THAT(m.dy, WithinRel(250e-6, 1e-12));
+  CHECK(m.metadata.value_unit == "deg");
+  CHECK(m.z(1, 1) == 4); // not scaled: degrees
+  REQUIRE(m.has_mask());
+  CHECK_FALSE(m.valid(1, 0));
+  CHECK(metres_per_unit("\xE6m") == 1e-6); // MS-DOS micro sign
+  CHECK(metres_per_unit("\xCE\xBCm") == 1e-6);
+  CHECK(metres_per_unit("km") == 1e3);
+  CHECK(canonical_length_unit("um") == "\xC2\xB5m");
+}
+
+TEST_CASE("al3d-1.al3d: SurfaceTopography's sizes and RMS heights", "[roughness][formats][al3d]") {
+  CHECK(detect_surface_format(local("al3d-1.al3d")) == "al3d");
+  const HeightMap m = read_al3d(local("al3d-1.al3d"));
+  REQUIRE(m.cols() == 200);
+  REQUIRE(m.rows() == 296);
+  CHECK_THAT(m.dx * 200, WithinRel(8.76054e-05, 1e-6));
+  CHECK_THAT(m.dy * 296, WithinRel(0.000129655992, 1e-8));
+  // SurfaceTopography's values are computed in float32 (the file's type): they differ from the float64
+  // values by up to 4.4e-6 relative; numpy in float32 reproduces them to their printed digits (7.688266e-06,
+  // 3.915731e-06, 6.6208763e-06), numpy in float64 gives ours (7.688265843362921e-06, 3.915730014099503e-06,
+  // 6.620846789152015e-06).
+  CHECK_THAT(rms_area(m), WithinRel(7.688266102603082e-06, 1e-7));
+  CHECK_THAT(rms_profile(m), WithinRel(3.915731160953795e-06, 1e-6));
+  CHECK_THAT(rms_profile(transposed(m)), WithinRel(6.620876133506353e-06, 5e-6));
+  CHECK_THAT(rms_area(m), WithinRel(7.688265843362921e-06, 1e-12));
+  CHECK_THAT(rms_profile(m), WithinRel(3.915730014099503e-06, 1e-12));
+  CHECK_THAT(rms_profile(transposed(m)), WithinRel(6.620846789152015e-06, 1e-12));
+  CHECK(m.metadata.vendor == "Alicona");
+  CHECK(m.metadata.software == "MeasureSuite 5.3.6");
+}
+
+TEST_CASE("plu-1.plu: SurfaceTopography's sizes and RMS heights", "[roughness][formats][plu]") {
+  if (!have_shared_format("plu-1.plu")) return;
+  const HeightMap m = read_sensofar_plu(shared("plu-1.plu"));
+  REQUIRE(m.cols() == 768);
+  REQUIRE(m.rows() == 576);
+  CHECK_THAT(m.dx * 768, WithinRel(1274.880066e-6, 1e-6));
+  CHECK_THAT(m.dy * 576, WithinRel(956.160049e-6, 1e-6));
+  CHECK_THAT(rms_area(m), WithinRel(2.834391e-6, 1e-6));
+  CHECK_THAT(rms_profile(m), WithinRel(2.833895e-6, 1e-6));
+  const HeightMap c = curvature_removed(m);
+  CHECK_THAT(rms_area(c), WithinRel(0.01818e-6, 1e-4));
+  CHECK_THAT(rms_profile(c), WithinRel(0.018167e-6, 1e-4));
+  CHECK(m.metadata.vendor == "Sensofar");
+  CHECK(m.metadata.date == "Fri Mar 10 16:35:59 2023");
+}
+
+TEST_CASE("frt-1.frt: SurfaceTopography's sizes and RMS heights", "[roughness][formats][frt]") {
+  if (!have_shared_format("frt-1.frt")) return;
+  CHECK(detect_surface_format(shared("frt-1.frt")) == "frt");
+  const HeightMap m = read_frt(shared("frt-1.frt"));
+  REQUIRE(m.cols() == 500);
+  REQUIRE(m.rows() == 500);
+  CHECK_THAT(m.dx * 500, WithinRel(0.012, 1e-6));
+  CHECK_THAT(m.dy * 500, WithinRel(0.012, 1e-6));
+  // SurfaceTopography's test states RMS heights 2.047476e-05 (area) and 1.23256e-05 (profile) for frt-1.frt.
+  // The layout its reader describes (block 0x0B, uint16 counts, 1 = missing, block 0x6C's scale
+  // 9.765923032319103e-09 m) gives, by an independent numpy computation on this file, 4.915785774480653e-06 and
+  // 1.9515227629333694e-06 (76456 missing points); so do the file's duplicate images in block 0x7D. We match
+  // that computation; the published numbers are not reproduced (docs/roughness.md, "FRT").
+  CHECK_THAT(rms_area(m), WithinRel(4.915785774480653e-06, 1e-12));
+  CHECK_THAT(rms_profile(m), WithinRel(1.9515227629333694e-06, 1e-12));
+  CHECK(m.z.size() - m.valid.count() == 76456);
+  CHECK(m.metadata.vendor == "FRT");
+}
+
+TEST_CASE("sur-2.sur: Digital Surf, 117 non-measured points", "[roughness][formats][sur]") {
+  if (!have_shared_format("sur-2.sur")) return;
+  CHECK(detect_surface_format(shared("sur-2.sur")) == "sur");
+  const HeightMap m = read_digital_surf_sur(shared("sur-2.sur"));
+  REQUIRE(m.has_mask());
+  CHECK(m.z.size() - m.valid.count() == 117); // SurfaceTopography's test_sur_non_measured_points
+  CHECK(m.metadata.vendor == "Digital Surf");
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) CHECK(m.is_valid(i, j) == std::isfinite(m.z(i, j)));
+  // The non-measured points do not enter the parameters (ISO 25178-2 evaluates measured points only).
+  const ArealParameters p = areal_parameters(m);
+  CHECK(std::isfinite(p.Sq));
+  CHECK(std::isfinite(p.Sdq));
+  CHECK(p.points == m.valid.count());
+}
+
+TEST_CASE("nms-1.nms: NanoFocus, 512 x 512 finite heights", "[roughness][formats][nms]") {
+  const HeightMap m = read_nanofocus_nms(local("nms-1.nms"));
+  REQUIRE(m.cols() == 512);
+  REQUIRE(m.rows() == 512);
+  CHECK(m.dx > 0);
+  CHECK(m.dy > 0);
+  CHECK(m.z.allFinite());
+  CHECK(m.metadata.vendor == "NanoFocus");
+  CHECK(detect_surface_format(local("nms-1.nms")) == "nms");
+}
+
+TEST_CASE("tmd-1.tmd: TrueMap sizes and height range", "[roughness][formats][tmd]") {
+  CHECK(detect_surface_format(local("tmd-1.tmd")) == "tmd");
+  const HeightMap m = read_truemap_tmd(local("tmd-1.tmd"));
+  REQUIRE(m.cols() == 300);
+  REQUIRE(m.rows() == 300);
+  // SurfaceTopography states 18.9566 µm with unit µm; the file's lengths are in mm of a 19 mm sensor: see
+  // docs/roughness.md (TMD) for the unit question. Here: the number, whatever the unit.
+  CHECK_THAT(m.dx * 300, WithinRel(18.9566e-3, 1e-3));
+  CHECK(m.z.minCoeff() >= 0);
+  CHECK(m.z.maxCoeff() < 1e-3);
+  CHECK(m.metadata.vendor == "TrueMap");
+}
+
+TEST_CASE("di-1.di: NanoScope channels, date and instrument", "[roughness][formats][nanoscope]") {
+  if (!have_shared_format("di-1.di")) return;
+  const std::string p = shared("di-1.di");
+  CHECK(detect_surface_format(p) == "nanoscope");
+  CHECK(nanoscope_channels(p) == std::vector<std::string>{"Height", "Height", "Phase", "AmplitudeError"});
+  const HeightMap m = read_nanoscope(p);
+  REQUIRE(m.cols() == 512);
+  REQUIRE(m.rows() == 512);
+  CHECK_THAT(m.dx * 512, WithinRel(500e-9, 1e-12));
+  CHECK(m.metadata.instrument == "Dimension V");
+  CHECK(m.metadata.date == "09:57:48 AM Tue Jan 12 2016");
+  CHECK(m.metadata.software == "0x07200000");
+  CHECK(m.metadata.channel == "Height");
+  CHECK(m.metadata.value_unit.empty());
+  const HeightMap phase = read_nanoscope(p, "phase");
+  CHECK(phase.metadata.channel_index == 2);
+  CHECK_FALSE(phase.metadata.value_unit.empty());
+  const HeightMap second = std::get<HeightMap>(read_surface(p, {"1"}));
+  CHECK(second.metadata.channel_index == 1);
+  CHECK_THROWS_AS(read_nanoscope(p, "Friction"), grainshape::IOError);
+  CHECK_THROWS_AS(read_nanoscope(p, "4"), grainshape::IOError);
+}
+
+TEST_CASE("mi-1.mi: Molecular Imaging channels and a height", "[roughness][formats][mi]") {
+  if (!have_shared_format("mi-1.mi")) return;
+  const std::string p = shared("mi-1.mi");
+  CHECK(molecular_imaging_channels(p) == std::vector<std::string>{"Topography", "Deflection", "Friction", "Friction"});
+  const HeightMap m = read_molecular_imaging(p);
+  REQUIRE(m.cols() == 256);
+  REQUIRE(m.rows() == 256);
+  CHECK_THAT(m.dx * 256, WithinRel(2e-5, 1e-12));
+  CHECK_THAT(m.z(0, 0), WithinRel(-0.4986900329589844e-6, 1e-6)); // SurfaceTopography's heights[0, 0] in µm
+  CHECK(m.metadata.date == "Tue Feb 18 15:00:51 2014");
+  const HeightMap d = read_molecular_imaging(p, "Deflection");
+  CHECK(d.metadata.value_unit == "V");
+}
+
+TEST_CASE("opd-1.opd: Wyko sizes, height scale and date", "[roughness][formats][opd]") {
+  if (!have_shared_format("opd-1.opd")) return;
+  const std::string p = shared("opd-1.opd");
+  CHECK(detect_surface_format(p) == "opd");
+  CHECK(wyko_opd_channels(p) == std::vector<std::string>{"Raw"});
+  const HeightMap m = read_wyko_opd(p);
+  REQUIRE(m.cols() == 640);
+  REQUIRE(m.rows() == 480);
+  CHECK_THAT(m.dx * 640, WithinRel(0.125909140e-3, 1e-8));
+  CHECK_THAT(m.dy * 480, WithinRel(0.094431855e-3, 1e-8));
+  CHECK(m.metadata.date == "7/7/2015 16:19:48");
+}
+
+TEST_CASE("hfm-1.hfm: a 9600-point line scan", "[roughness][formats][hfm]") {
+  CHECK(detect_surface_format(local("hfm-1.hfm")) == "hfm");
+  const Profile p = read_hfm(local("hfm-1.hfm"));
+  REQUIRE(p.size() == 9600);
+  CHECK_THAT(p.dx * 9600, WithinRel(4.8e-3, 1e-6));
+  const ProfileParameters r = profile_parameters(p);
+  CHECK_THAT(r.Rq, WithinRel(0.000906e-3, 1e-3));
+  const Profile c = remove_form(p, 2);
+  CHECK_THAT(profile_parameters(c).Rq, WithinRel(0.000138e-3, 1e-3));
+}
