@@ -2,6 +2,7 @@ grainshape_add_test_suite(grainshape_roughness_tests
   SOURCES
     readers_test.cpp
     formats_test.cpp
+    corrupt_formats_test.cpp
     bad_input_test.cpp
     io_roundtrip_test.cpp
     areal_parameters_test.cpp

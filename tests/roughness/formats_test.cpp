@@ -215,11 +215,10 @@ TEST_CASE("tmd-1.tmd: TrueMap sizes and height range", "[roughness][formats][tmd
   const HeightMap m = read_truemap_tmd(local("tmd-1.tmd"));
   REQUIRE(m.cols() == 300);
   REQUIRE(m.rows() == 300);
-  // SurfaceTopography states 18.9566 µm with unit µm; the file's lengths are in mm of a 19 mm sensor: see
-  // docs/roughness.md (TMD) for the unit question. Here: the number, whatever the unit.
-  CHECK_THAT(m.dx * 300, WithinRel(18.9566e-3, 1e-3));
+  // SurfaceTopography: 18.9566 µm (rtol 1e-3), heights in [0, 1) µm.
+  CHECK_THAT(m.dx * 300, WithinRel(18.9566e-6, 1e-3));
   CHECK(m.z.minCoeff() >= 0);
-  CHECK(m.z.maxCoeff() < 1e-3);
+  CHECK(m.z.maxCoeff() < 1e-6);
   CHECK(m.metadata.vendor == "TrueMap");
 }
 

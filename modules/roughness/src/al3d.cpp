@@ -60,6 +60,10 @@ HeightMap read_al3d(const std::string& path) {
   if (texture > 0 && padded != nx && texture == offset + 4.0 * static_cast<double>(padded * ny)) stride = padded;
   const std::size_t start = static_cast<std::size_t>(offset);
   b.need(start, static_cast<std::size_t>(4 * (stride * (ny - 1) + nx)), "the depth image");
+  // The texture planes (one byte per plane and point) follow; a file cut inside them is truncated too.
+  const double planes = number("NumberOfPlanes", false, 0);
+  if (texture > 0 && planes > 0 && planes < 64)
+    b.need(static_cast<std::size_t>(texture), static_cast<std::size_t>(planes) * static_cast<std::size_t>(stride * ny), "the texture image");
   std::vector<double> z(static_cast<std::size_t>(nx * ny));
   for (long long i = 0; i < ny; ++i)
     for (long long j = 0; j < nx; ++j) {

@@ -88,6 +88,7 @@ HeightMap read_molecular_imaging(const std::string& path, const std::string& cha
   internal::check_step(path, ly, "yLength");
   const bool wide = h.data == "BINARY_32";
   const std::size_t el = wide ? 4 : 2, n = std::size_t(nx) * ny;
+  b.need(h.data_start, h.buffers.size() * n * el, "the data of all " + std::to_string(h.buffers.size()) + " channels");
   const std::size_t start = h.data_start + index * n * el;
   b.need(start, n * el, "the data of channel " + names[index]);
   const Buffer& buf = h.buffers[index];

@@ -109,6 +109,15 @@ HeightMap read_nanoscope(const std::string& path, const std::string& channel) {
   std::vector<std::string> names;
   for (const Section& s : h.images) names.push_back(channel_name(path, s));
   const std::size_t index = internal::select_channel(path, names, channel);
+  // Every channel's data must lie in the file, not only the one read: a cut file is truncated.
+  for (std::size_t k = 0; k < h.images.size(); ++k) {
+    const Section& s = h.images[k];
+    double off = 0, len = 0;
+    if (internal::parse_double(get(s, "data offset"), off) && internal::parse_double(get(s, "data length"), len) && off >= 0 &&
+        len >= 0 && off + len > static_cast<double>(data.size()))
+      fail(path, "truncated: channel " + std::to_string(k) + " (" + names[k] + ") needs bytes up to " +
+                     std::to_string(static_cast<long long>(off + len)) + ", the file has " + std::to_string(data.size()));
+  }
   const Section& img = h.images[index];
   const std::string name = names[index];
 

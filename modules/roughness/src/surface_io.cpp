@@ -96,6 +96,17 @@ std::string detect_surface_format(const std::string& path) {
   if (ext == "plu" || ext == "apx") return "plu";
   if (ext == "nms") return "nms";
   if ((starts(h, "II*\0") || starts(h, "MM\0*")) && ext == "lext") return "lext";
+  // Files named for a format with a signature but lacking it: that reader says what is wrong.
+  if (ext == "x3p") return "x3p";
+  if (ext == "dat") return "metropro";
+  if (ext == "al3d") return "al3d";
+  if (ext == "sur") return "sur";
+  if (ext == "frt") return "frt";
+  if (ext == "tmd") return "tmd";
+  if (ext == "mi") return "mi";
+  if (ext == "opd") return "opd";
+  if (ext == "spm" || ext == "di") return "nanoscope";
+  if (ext == "hfm") return "hfm";
   if (ext == "xyz") return "xyz";
   if (ext == "csv" || ext == "txt" || ext == "asc") return "text";
   return "";

@@ -22,11 +22,11 @@ HeightMap read_truemap_tmd(const std::string& path) {
   const std::size_t n = std::size_t(nx) * ny, start = 80;
   b.need(start, 4 * n, "the height data");
   std::vector<double> z(n);
-  for (std::size_t k = 0; k < n; ++k) z[k] = 1e-3 * b.le<float>(start + 4 * k);
-  HeightMap m = internal::grid_from_values(path, std::move(z), ny, nx, 1e-3 * lx / nx, 1e-3 * ly / ny);
+  for (std::size_t k = 0; k < n; ++k) z[k] = 1e-6 * b.le<float>(start + 4 * k);
+  HeightMap m = internal::grid_from_values(path, std::move(z), ny, nx, 1e-6 * lx / nx, 1e-6 * ly / ny);
   if (std::isfinite(ox) && std::isfinite(oy)) {
-    m.x0 = 1e-3 * ox;
-    m.y0 = 1e-3 * oy;
+    m.x0 = 1e-6 * ox;
+    m.y0 = 1e-6 * oy;
   }
   m.metadata.format = "TrueMap TMD";
   m.metadata.vendor = "TrueMap";

@@ -1,8 +1,8 @@
 #pragma once
 /// \file truemap_tmd.h
 /// TrueMap / GelSight `.tmd` ("Binary TrueMap Data File v2.0"): 32-byte magic, 24-byte comment, uint32 columns
-/// and rows, float32 lengths and offsets (mm), then float32 heights (mm) row by row, little-endian. Layout after
-/// SurfaceTopography's IO/TMD.py.
+/// and rows, float32 lengths and offsets, then float32 heights row by row, little-endian; lengths and heights in
+/// µm as SurfaceTopography's IO/TMD.py reads them (the format's own documentation was not available to check).
 
 #include "grainshape/roughness/height_map.h"
 
