@@ -74,6 +74,7 @@ struct ConvertOptions {
   Encoding encoding = Encoding::Default;
   InputOptions inputs;       ///< images, tetrahedral meshes, point clouds (inputs.h)
   std::string format = "ply"; ///< --format of the files written into an output folder: stl | ply | obj
+  std::string channel;        ///< height data (roughness module): --channel of a multi-channel file
 };
 
 /// `grainshape convert IN OUT`: a surface mesh IN is written to the mesh file OUT. An image, tetrahedral

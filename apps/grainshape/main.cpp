@@ -118,7 +118,7 @@ int run(int argc, char** argv) {
 #endif
 
   ConvertOptions convert;
-  CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to another format");
+  CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to another format (height data: to X3P)");
   convert_cmd->add_option("input", convert.input, "Input mesh, labelled image, tetrahedral mesh or point cloud")->required();
   convert_cmd->add_option("output", convert.output, "Output mesh file (format from its extension), or a folder for one mesh per label/body")
       ->required();
@@ -133,6 +133,10 @@ int run(int argc, char** argv) {
                           "Images, tetrahedral meshes, point clouds: format of the meshes written into the output "
                           "folder: ply (default), stl, obj")
       ->check(CLI::IsMember({"ply", "stl", "obj"}));
+#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
+  convert_cmd->add_option("--channel", convert.channel,
+                          "Height data: channel of a multi-channel file (name or index) to write as X3P");
+#endif
 
   CLI::App* formats_cmd = app.add_subcommand("formats", "List the supported file formats");
 #ifdef GRAINSHAPE_HAVE_CLUMP // clump module

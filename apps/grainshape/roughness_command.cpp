@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -67,6 +68,27 @@ Json robust_entry(const rh::RobustFilterSummary& r) {
               {"biweight_c", json_number(r.c)}, {"zero_weight_points", r.zero_weight_points}};
 }
 
+/// "metadata": what the file says about its origin (docs/cli.md); empty fields are left out.
+Json metadata_entry(const rh::SurfaceMetadata& m) {
+  Json j = Json::object();
+  const auto put = [&](const char* k, const std::string& v) {
+    if (!v.empty()) j[k] = v;
+  };
+  put("format", m.format);
+  put("vendor", m.vendor);
+  put("instrument", m.instrument);
+  put("software", m.software);
+  put("date", m.date);
+  put("channel", m.channel);
+  if (m.channels.size() > 1) {
+    j["channel_index"] = m.channel_index;
+    j["channels"] = m.channels;
+  }
+  put("value_unit", m.value_unit);
+  put("comment", m.comment);
+  return j;
+}
+
 Json areal(const std::string& path, const rh::HeightMap& map, const RoughnessCommandOptions& o, const Form& form, rh::SlopeScheme slope) {
   rh::RoughnessChainOptions co = chain_options(o, form);
   co.areal.slope = slope;
@@ -80,6 +102,7 @@ Json areal(const std::string& path, const rh::HeightMap& map, const RoughnessCom
   j["dx"] = map.dx;
   j["dy"] = map.dy;
   j["units"] = map.units;
+  j["metadata"] = metadata_entry(map.metadata);
   j["valid_points"] = p.points;
   j["form"] = o.form;
   j["form_rms_residual"] = r.form.rms_residual;
@@ -121,6 +144,7 @@ Json profile(const std::string& path, const rh::Profile& prof, const RoughnessCo
   j["points"] = prof.size();
   j["dx"] = prof.dx;
   j["units"] = prof.units;
+  j["metadata"] = metadata_entry(prof.metadata);
   j["valid_points"] = p.points;
   j["form"] = o.form;
   j["lambda_c"] = json_number(o.lambda_c > 0 ? o.lambda_c : NAN);
@@ -146,7 +170,8 @@ Json profile(const std::string& path, const rh::Profile& prof, const RoughnessCo
 } // namespace
 
 CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& o) {
-  CLI::App* cmd = app.add_subcommand("roughness", "Roughness parameters of height maps and profiles (X3P, MetroPro, CSV, xyz, Dektak)");
+  CLI::App* cmd = app.add_subcommand("roughness", "Roughness parameters of height maps and profiles (X3P, MetroPro, AL3D, PLU, SUR, "
+                                                  "NanoScope, OPD, ...: grainshape formats lists them)");
   cmd->add_option("files", o.files, "Height-map or profile files")->required();
   cmd->add_option("--form", o.form, "Form removed first: none, mean, plane (default), poly2 (curvature), poly<N>, sphere, cylinder");
   const auto positive = CLI::Validator(
@@ -172,6 +197,8 @@ CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& o) {
       ->check(CLI::Range(0, 2));
   cmd->add_option("--slope", o.slope, "Sdq/Rdq difference scheme: forward (default), common, central, shape; profiles: forward, central, seven");
   cmd->add_option("--json", o.json_path, "Write the JSON report to this file instead of stdout");
+  cmd->add_option("--channel", o.channel,
+                  "Channel of multi-channel files (AFM height, phase, ...): a name or an index (0 = first, the default)");
   return cmd;
 }
 
@@ -211,7 +238,7 @@ int run_roughness(const RoughnessCommandOptions& o) {
   bool failed = false;
   for (const std::string& path : o.files) {
     try {
-      rh::Surface s = rh::read_surface(path);
+      rh::Surface s = rh::read_surface(path, {o.channel});
       if (auto* m = std::get_if<rh::HeightMap>(&s)) {
         if (!areal_slope) throw InvalidInputError("--slope " + o.slope + " applies to profiles only");
         doc["surfaces"].push_back(areal(path, *m, o, *form, *areal_slope));
@@ -243,6 +270,50 @@ int run_roughness(const RoughnessCommandOptions& o) {
     }
   }
   return failed ? exit_input : exit_success;
+}
+
+int run_convert_surface(const std::string& input, const std::string& output, const std::string& channel) {
+  try {
+    rh::convert_to_x3p(input, output, {channel});
+    const rh::Surface s = rh::read_surface(output);
+    const rh::HeightMap& m = std::get<rh::HeightMap>(s);
+    std::cerr << input << " -> " << output << ": " << m.cols() << " x " << m.rows() << " map, dx " << g(m.dx) << " m, "
+              << rh::valid_count(m) << " valid points\n";
+  } catch (const std::exception& e) {
+    std::cerr << "grainshape: " << with_source(input, e.what()) << '\n';
+    return exit_input;
+  }
+  return exit_success;
+}
+
+bool is_height_data(const std::string& path) {
+  try {
+    const std::string f = rh::detect_surface_format(path);
+    return !f.empty() && f != "text" && f != "xyz";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void print_surface_formats() {
+  const std::vector<rh::SurfaceFormat> formats = rh::surface_formats();
+  std::vector<std::vector<std::string>> rows = {{"height format", "extensions", "read", "write", "channels", "metadata kept"}};
+  for (const rh::SurfaceFormat& f : formats)
+    rows.push_back({f.name, f.extensions, f.read ? "yes" : "no", f.write ? "yes" : "no", f.channels ? "yes" : "no",
+                    f.read ? f.metadata : "not read: " + f.metadata});
+  std::vector<std::size_t> width(rows[0].size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
+  std::cout << "\n";
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < r.size(); ++c) {
+      line += r[c];
+      if (c + 1 < r.size()) line += std::string(width[c] - r[c].size() + 2, ' ');
+    }
+    std::cout << line << '\n';
+  }
+  std::cout << "(read by grainshape roughness; grainshape convert FILE OUT.x3p writes any readable one as X3P)\n" << std::flush;
 }
 
 } // namespace grainshape::cli

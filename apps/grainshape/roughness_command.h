@@ -20,6 +20,7 @@ struct RoughnessCommandOptions {
   int robust_order = 0;       ///< its regression order: 0, 1 (local plane) or 2 (local quadratic); needs robust
   std::string slope = "forward"; ///< forward, common, central, shape (areal); forward, central, seven (profiles)
   std::string json_path;      ///< empty = stdout
+  std::string channel;        ///< --channel: name or index of the channel of multi-channel files; empty = the first
 };
 
 /// Registers the subcommand and its options on `app`; returns it (test ->parsed() after parsing).
@@ -29,5 +30,16 @@ CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& options)
 /// "grainshape: <file>: <problem>". Returns 0, or 2 when a file failed (the others are still reported);
 /// a bad --form or --slope is 1 (usage).
 int run_roughness(const RoughnessCommandOptions& options);
+
+/// `grainshape convert IN OUT.x3p` for height data (any format of roughness::surface_formats() that is read):
+/// roughness::convert_to_x3p. Returns 0, or 2 with "grainshape: <file>: <problem>" on stderr.
+int run_convert_surface(const std::string& input, const std::string& output, const std::string& channel);
+
+/// Whether `path` is height data that `convert` should write as X3P (a known height format by content or
+/// extension, and not a mesh).
+bool is_height_data(const std::string& path);
+
+/// The height-data format table printed by `grainshape formats` after the mesh formats.
+void print_surface_formats();
 
 } // namespace grainshape::cli

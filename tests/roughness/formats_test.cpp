@@ -203,9 +203,11 @@ TEST_CASE("nms-1.nms: NanoFocus, 512 x 512 finite heights", "[roughness][formats
   const HeightMap m = read_nanofocus_nms(local("nms-1.nms"));
   REQUIRE(m.cols() == 512);
   REQUIRE(m.rows() == 512);
-  CHECK(m.dx > 0);
-  CHECK(m.dy > 0);
+  CHECK_THAT(m.dx, WithinRel(312.4999911618964e-9, 1e-15)); // the header's 312.4999911618964, read as nm
+  CHECK(m.dy == m.dx);
   CHECK(m.z.allFinite());
+  CHECK_THAT(m.z.minCoeff(), WithinRel(2.689124584197998e-6, 1e-12)); // zmin of the header (µm)
+  CHECK_THAT(m.z.maxCoeff(), WithinRel(6.007402420043945e-6, 1e-3));
   CHECK(m.metadata.vendor == "NanoFocus");
   CHECK(detect_surface_format(local("nms-1.nms")) == "nms");
 }
@@ -281,4 +283,76 @@ TEST_CASE("hfm-1.hfm: a 9600-point line scan", "[roughness][formats][hfm]") {
   CHECK_THAT(r.Rq, WithinRel(0.000906e-3, 1e-3));
   const Profile c = remove_form(p, 2);
   CHECK_THAT(profile_parameters(c).Rq, WithinRel(0.000138e-3, 1e-3));
+}
+
+TEST_CASE("convert_to_x3p keeps heights, mask and the source's metadata", "[roughness][formats][convert]") {
+  const std::string out = (roughness_test::scratch() / "al3d.x3p").string();
+  convert_to_x3p(local("al3d-1.al3d"), out);
+  const HeightMap a = read_al3d(local("al3d-1.al3d"));
+  const HeightMap b = std::get<HeightMap>(read_surface(out));
+  REQUIRE(b.rows() == a.rows());
+  REQUIRE(b.cols() == a.cols());
+  CHECK(b.dx == a.dx);
+  CHECK(b.dy == a.dy);
+  CHECK((b.z.array() == a.z.array()).all());
+  CHECK(b.metadata.vendor == "Alicona");
+  CHECK(b.metadata.software == "MeasureSuite 5.3.6");
+  CHECK(b.metadata.comment == "converted by grainshape from Alicona AL3D; channel Depth");
+  // A profile becomes a one-row map; a line scan with missing points keeps them.
+  const std::string hout = (roughness_test::scratch() / "hfm.x3p").string();
+  convert_to_x3p(local("hfm-1.hfm"), hout);
+  const HeightMap h = std::get<HeightMap>(read_surface(hout));
+  CHECK(h.rows() == 1);
+  CHECK(h.cols() == 9600);
+  // The Gwyddion export's heights in m, its steps in µm and nm, written in metres.
+  const std::string gout = (roughness_test::scratch() / "gwy.x3p").string();
+  convert_to_x3p(local("gwyddion-export-german.txt"), gout);
+  const HeightMap g = std::get<HeightMap>(read_surface(gout));
+  CHECK_THAT(g.dx * 3, WithinRel(12.34e-6, 1e-12));
+  CHECK(g.z(3, 2) == 9);
+}
+
+TEST_CASE("missing points from a reader are ignored by the parameters (ISO 25178-2 non-measured points)",
+          "[roughness][formats][nan]") {
+  // A Gwyddion export with NaN holes: the parameters equal those of the same surface with the holes filled by
+  // any value and masked, and Sq equals the RMS of the valid heights computed here directly.
+  const std::string p = (roughness_test::scratch() / "holes.txt").string();
+  {
+    std::ofstream f(p);
+    f << "# Channel: Height\n# Width: 8 um\n# Height: 6 um\n# Value units: nm\n";
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        if ((i == 2 && j == 3) || (i == 4 && j < 2)) f << "NaN ";
+        else f << std::sin(0.7 * j) * std::cos(0.4 * i) * 10 << ' ';
+      }
+      f << '\n';
+    }
+  }
+  const HeightMap m = std::get<HeightMap>(read_surface(p));
+  REQUIRE(m.has_mask());
+  CHECK(m.valid.count() == 45);
+  double mean = 0, s2 = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.valid(i, j)) mean += m.z(i, j);
+  mean /= 45;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.valid(i, j)) s2 += (m.z(i, j) - mean) * (m.z(i, j) - mean);
+  const ArealParameters a = areal_parameters(m);
+  CHECK_THAT(a.Sq, WithinRel(std::sqrt(s2 / 45), 1e-12));
+  HeightMap filled = m;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (!m.valid(i, j)) filled.z(i, j) = 1e3;
+  const ArealParameters b = areal_parameters(filled);
+  CHECK(a.Sq == b.Sq);
+  CHECK(a.Sdq == b.Sdq);
+  CHECK(a.Sdr == b.Sdr);
+  CHECK(a.Sp == b.Sp);
+  CHECK(a.points == 45);
+  // And the whole chain (plane, Gaussian filter) runs on it.
+  FormOptions f;
+  const FormRemoval fr = remove_form(m, f);
+  CHECK(std::isfinite(areal_parameters(fr.residual).Sq));
 }

@@ -175,6 +175,16 @@ X3pContent read_x3p(const std::string& path) {
   const bool any_invalid = std::find(valid.begin(), valid.end(), 0) != valid.end();
   if (std::find(valid.begin(), valid.end(), 1) == valid.end()) fail(path, "no valid points");
 
+  SurfaceMetadata md;
+  md.format = "X3P";
+  if (pugi::xml_node r2 = root.child("Record2")) {
+    md.date = child_text(r2, "Date");
+    pugi::xml_node ins = r2.child("Instrument");
+    md.vendor = child_text(ins, "Manufacturer");
+    md.instrument = child_text(ins, "Model");
+    md.software = child_text(ins, "Version");
+    md.comment = child_text(r2, "Comment");
+  }
   if (feature == "PRF" || ny == 1) {
     if (feature == "PRF" && ny != 1) fail(path, "main.xml: profile (PRF) with SizeY = " + std::to_string(ny));
     if (feature == "PRF") {
@@ -187,10 +197,12 @@ X3pContent read_x3p(const std::string& path) {
       p.dx = dx;
       p.x0 = x0;
       p.units = "m";
+      p.metadata = md;
       return p;
     }
   }
   HeightMap m;
+  m.metadata = md;
   m.z = Eigen::Map<const HeightGrid>(values.data(), ny, nx);
   if (any_invalid) {
     m.valid.resize(ny, nx);
@@ -211,6 +223,28 @@ HeightMap read_x3p_map(const std::string& path) {
 }
 
 namespace {
+std::string xml_escaped(const std::string& t) {
+  std::string o;
+  for (char c : t) {
+    switch (c) {
+    case '&': o += "&amp;"; break;
+    case '<': o += "&lt;"; break;
+    case '>': o += "&gt;"; break;
+    case '"': o += "&quot;"; break;
+    default:
+      if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') o += c; // control bytes are not allowed in XML 1.0
+    }
+  }
+  return o;
+}
+
+/// ISO 8601 "YYYY-MM-DDTHH:MM:SS" as X3P's xsd:dateTime wants it; anything else becomes the epoch (the source's
+/// own spelling of the date goes into the comment).
+std::string x3p_date(const std::string& d) {
+  const bool iso = d.size() >= 19 && d[4] == '-' && d[7] == '-' && d[10] == 'T' && d[13] == ':' && d[16] == ':';
+  return iso ? d.substr(0, 19) : "1970-01-01T00:00:00";
+}
+
 std::string fmt(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -234,6 +268,12 @@ void write_x3p(const std::string& path, const HeightMap& map) {
       std::memcpy(data.data() + 8 * k, &v, 8);
       if (ok && map.has_mask()) vbits[k / 8] = static_cast<char>(vbits[k / 8] | (1 << (k % 8)));
     }
+  const SurfaceMetadata& md = map.metadata;
+  std::string comment;
+  if (!md.format.empty()) comment = "converted by grainshape from " + md.format;
+  if (!md.channel.empty()) comment += (comment.empty() ? "" : "; ") + std::string("channel ") + md.channel;
+  if (!md.date.empty() && x3p_date(md.date) != md.date) comment += (comment.empty() ? "" : "; ") + std::string("date ") + md.date;
+  if (!md.comment.empty()) comment += (comment.empty() ? "" : "; ") + md.comment;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\" ?>\n"
     << "<p:ISO5436_2 xmlns:p=\"http://www.opengps.eu/2008/ISO5436_2\" "
@@ -245,11 +285,14 @@ void write_x3p(const std::string& path, const HeightMap& map) {
     << "      <CY><AxisType>I</AxisType><DataType>D</DataType><Increment>" << fmt(map.dy * scale)
     << "</Increment><Offset>" << fmt(map.y0 * scale) << "</Offset></CY>\n"
     << "      <CZ><AxisType>A</AxisType><DataType>D</DataType></CZ>\n    </Axes>\n  </Record1>\n"
-    << "  <Record2>\n    <Date>1970-01-01T00:00:00</Date>\n    <Instrument><Manufacturer>grainshape</Manufacturer>"
-       "<Model>grainshape roughness</Model><Serial>not available</Serial><Version>1</Version></Instrument>\n"
+    << "  <Record2>\n    <Date>" << x3p_date(md.date) << "</Date>\n    <Instrument><Manufacturer>"
+    << xml_escaped(md.vendor.empty() ? "grainshape" : md.vendor) << "</Manufacturer><Model>"
+    << xml_escaped(md.instrument.empty() ? (md.vendor.empty() ? "grainshape roughness" : "not available") : md.instrument)
+    << "</Model><Serial>not available</Serial><Version>" << xml_escaped(md.software.empty() ? "1" : md.software)
+    << "</Version></Instrument>\n"
     << "    <CalibrationDate>1970-01-01T00:00:00</CalibrationDate>\n"
     << "    <ProbingSystem><Type>Software</Type><Identification>not available</Identification></ProbingSystem>\n"
-    << "    <Comment/>\n  </Record2>\n"
+    << "    <Comment>" << xml_escaped(comment) << "</Comment>\n  </Record2>\n"
     << "  <Record3>\n    <MatrixDimension><SizeX>" << nx << "</SizeX><SizeY>" << ny << "</SizeY><SizeZ>1</SizeZ></MatrixDimension>\n"
     << "    <DataLink>\n      <PointDataLink>bindata/data.bin</PointDataLink>\n"
     << "      <MD5ChecksumPointData>" << internal::md5_hex(data) << "</MD5ChecksumPointData>\n";

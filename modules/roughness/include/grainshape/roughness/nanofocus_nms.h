@@ -1,8 +1,10 @@
 #pragma once
 /// \file nanofocus_nms.h
 /// NanoFocus µsurf `.nms`: a 3468-byte little-endian header with zmin/zmax (µm, doubles at byte 16), grid
-/// size (uint32 at byte 1368) and steps (mm, doubles at 1376), then uint16 counts row by row scaled linearly
-/// onto [zmin, zmax] (count / 65534). No magic number. Layout after SurfaceTopography's IO/NMS.py.
+/// size (uint32 at byte 1368) and steps (doubles at 1376), then uint16 counts row by row scaled linearly onto
+/// [zmin, zmax] (count / 65534). No magic number. Layout after SurfaceTopography's IO/NMS.py, except the unit of
+/// the steps: SurfaceTopography takes them as mm, which makes the sample a 160 mm field of 512 points with 3 µm of
+/// relief; read as nm (312.5 nm, a 160 µm field, a 100x confocal objective's) they fit the instrument.
 
 #include "grainshape/roughness/height_map.h"
 
