@@ -64,6 +64,17 @@ if(TARGET grainshape::fidelity)
     set_tests_properties(cli.${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300)
   endforeach()
 endif()
+# Instrument height formats (roughness module): tests/cli/roughness_formats_cli_test.py, sharing cli_test.py's helpers.
+if(TARGET grainshape::roughness)
+  foreach(case roughness_formats_local roughness_channels roughness_formats_listed convert_height_to_x3p
+               convert_channel_to_x3p roughness_truncated_formats)
+    add_test(NAME cli.${case}
+      COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/roughness_formats_cli_test.py
+        $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/${case} ${case})
+    set_tests_properties(cli.${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300
+      ENVIRONMENT GRAINSHAPE_SHARED_DATA_DIR=${GRAINSHAPE_SHARED_DATA_DIR})
+  endforeach()
+endif()
 # Hostile inputs and option values (tests/cli/hostile_cli_test.py, sharing cli_test.py's helpers).
 set(hostile_cases hostile_option_values hostile_zero_volume hostile_negligible_volume hostile_convert_float_overflow
   hostile_convert_far_from_origin)
