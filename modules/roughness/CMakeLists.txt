@@ -28,6 +28,7 @@ grainshape_add_module(NAME roughness
     src/molecular_imaging_mi.cpp
     src/wyko_opd.cpp
     src/hfm.cpp
+    src/bruker_opdx.cpp
     src/surface_io.cpp
     src/form_removal.cpp
     src/gaussian_filter.cpp

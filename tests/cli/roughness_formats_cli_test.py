@@ -72,9 +72,9 @@ def test_roughness_channels():
 def test_roughness_formats_listed():
     p = run("formats", expect=0)
     rows = {line.split()[0]: line for line in p.stdout.splitlines() if line.split()}
-    for name in ("al3d", "plu", "sur", "nms", "frt", "nanoscope", "mi", "opd", "tmd", "hfm", "gwyddion-text"):
+    for name in ("al3d", "plu", "sur", "nms", "frt", "nanoscope", "mi", "opd", "opdx", "tmd", "hfm", "gwyddion-text"):
         check(name in rows and " yes " in rows[name], f"{name} not listed as read:\n{p.stdout}")
-    for name in ("opdx", "mnt", "datx", "vk4", "lext", "gwy"):
+    for name in ("mnt", "datx", "vk4", "lext", "gwy"):
         check(name in rows and "not read:" in rows[name], f"{name} not listed as refused:\n{p.stdout}")
 
 
@@ -112,9 +112,9 @@ def test_roughness_truncated_formats():
             doc, p = roughness_json(path, expect=2)
             one_error_line(p, path)
             check(doc["surfaces"] == [] and doc["errors"][0]["source"] == path, f"errors: {doc['errors']}")
-    refused = shared_or_skip("opdx-3.opdx")
+    refused = shared_or_skip("mnt-1.mnt")
     doc, p = roughness_json(refused, expect=2)
-    check("OPDx" in one_error_line(p, refused), "OPDx refusal names the format")
+    check("MountainsMap" in one_error_line(p, refused), "MNT refusal names the format")
 
 
 if __name__ == "__main__":

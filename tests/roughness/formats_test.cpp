@@ -6,6 +6,7 @@
 #include "grainshape/core/exceptions.h"
 #include "grainshape/roughness/al3d.h"
 #include "grainshape/roughness/areal_parameters.h"
+#include "grainshape/roughness/bruker_opdx.h"
 #include "grainshape/roughness/digital_surf_sur.h"
 #include "grainshape/roughness/form_removal.h"
 #include "grainshape/roughness/frt.h"
@@ -355,4 +356,20 @@ TEST_CASE("missing points from a reader are ignored by the parameters (ISO 25178
   FormOptions f;
   const FormRemoval fr = remove_form(m, f);
   CHECK(std::isfinite(areal_parameters(fr.residual).Sq));
+}
+
+TEST_CASE("opdx-3.opdx: a Dektak line scan in Bruker OPDx", "[roughness][formats][opdx]") {
+  const std::string p = local("opdx-3.opdx");
+  CHECK(detect_surface_format(p) == "opdx");
+  CHECK(bruker_opdx_channels(p) == std::vector<std::string>{"Raw"});
+  const OpdxContent c = read_bruker_opdx(p);
+  REQUIRE(std::holds_alternative<Profile>(c));
+  const Profile& r = std::get<Profile>(c);
+  CHECK(r.size() == 3001);
+  CHECK(r.dx > 0);
+  CHECK(r.z.allFinite());
+  // SurfaceTopography's test_opdx3: instrument "Dektak Profiler", vendor Bruker.
+  CHECK(r.metadata.instrument == "Dektak Profiler");
+  CHECK(r.metadata.vendor == "Bruker");
+  CHECK(r.metadata.date == "2/11/2021 11:39:13 PM");
 }

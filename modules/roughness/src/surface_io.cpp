@@ -1,6 +1,7 @@
 #include "grainshape/roughness/surface_io.h"
 
 #include "grainshape/roughness/al3d.h"
+#include "grainshape/roughness/bruker_opdx.h"
 #include "grainshape/roughness/digital_surf_sur.h"
 #include "grainshape/roughness/frt.h"
 #include "grainshape/roughness/grid_text.h"
@@ -49,7 +50,6 @@ bool starts(const std::string& s, std::string_view magic, std::size_t at = 0) {
 
 /// Formats recognised but not read, and why.
 const char* refusal(const std::string& format) {
-  if (format == "opdx") return "Bruker OPDx (Vision64) files are recognised but not read yet; export them as X3P or OPD from Vision64";
   if (format == "mnt") return "Digital Surf MountainsMap .mnt documents (OLE containers with compressed studiables) are not read; export the studiable as .sur or .x3p";
   if (format == "datx") return "Zygo DATX (HDF5) is not read: this build has no HDF5 reader; export as MetroPro .dat or X3P from Mx";
   if (format == "vk4") return "Keyence VK4/VK6 files are not read (undocumented layout); export as CSV or X3P from the VK analyser";
@@ -107,6 +107,7 @@ std::string detect_surface_format(const std::string& path) {
   if (ext == "opd") return "opd";
   if (ext == "spm" || ext == "di") return "nanoscope";
   if (ext == "hfm") return "hfm";
+  if (ext == "opdx") return "opdx";
   if (ext == "xyz") return "xyz";
   if (ext == "csv" || ext == "txt" || ext == "asc") return "text";
   return "";
@@ -115,7 +116,7 @@ std::string detect_surface_format(const std::string& path) {
 Surface read_surface(const std::string& path, const SurfaceReadOptions& options) {
   const std::string format = detect_surface_format(path);
   const std::string& ch = options.channel;
-  const bool multi = format == "nanoscope" || format == "mi" || format == "opd";
+  const bool multi = format == "nanoscope" || format == "mi" || format == "opd" || format == "opdx";
   if (!ch.empty() && !multi && !format.empty() && !refusal(format)) {
     // Single-channel formats: index 0 or their one name is accepted, anything else says what there is.
     (void)internal::select_channel(path, surface_channels(path), ch);
@@ -138,6 +139,11 @@ Surface read_surface(const std::string& path, const SurfaceReadOptions& options)
   if (format == "nanoscope") return read_nanoscope(path, ch);
   if (format == "mi") return read_molecular_imaging(path, ch);
   if (format == "opd") return read_wyko_opd(path, ch);
+  if (format == "opdx") {
+    OpdxContent c = read_bruker_opdx(path, ch);
+    if (auto* m = std::get_if<HeightMap>(&c)) return std::move(*m);
+    return std::get<Profile>(std::move(c));
+  }
   if (format == "plu") return read_sensofar_plu(path);
   if (format == "nms") return read_nanofocus_nms(path);
   if (format == "hfm") return read_hfm(path);
@@ -168,6 +174,7 @@ std::vector<std::string> surface_channels(const std::string& path) {
   if (format == "nanoscope") return nanoscope_channels(path);
   if (format == "mi") return molecular_imaging_channels(path);
   if (format == "opd") return wyko_opd_channels(path);
+  if (format == "opdx") return bruker_opdx_channels(path);
   if (const char* why = refusal(format)) internal::fail(path, why);
   const Surface s = read_surface(path);
   const SurfaceMetadata& m = std::holds_alternative<HeightMap>(s) ? std::get<HeightMap>(s).metadata : std::get<Profile>(s).metadata;
@@ -202,7 +209,8 @@ std::vector<SurfaceFormat> surface_formats() {
       {"tmd", "tmd", "TrueMap / GelSight TMD v2.0", true, false, false, "vendor, software comment, offsets"},
       {"hfm", "hfm", "HFM line scans ('X;Y;valid' text, Jenoptik / HommelMap exports)", true, false, false,
        "profile in metres, valid flags as missing points"},
-      {"opdx", "opdx", "Bruker OPDx (Vision64)", false, false, false, refusal("opdx")},
+      {"opdx", "opdx", "Bruker OPDx (Vision64: Dektak XT profilometers, ContourX interferometers), maps and line scans", true,
+       false, true, "vendor, instrument name, date and time, height channels (primary first)"},
       {"mnt", "mnt", "Digital Surf MountainsMap document", false, false, false, refusal("mnt")},
       {"datx", "datx", "Zygo DATX (HDF5, Mx)", false, false, false, refusal("datx")},
       {"vk4", "vk4 vk6", "Keyence VK-X confocal", false, false, false, refusal("vk4")},
@@ -212,7 +220,7 @@ std::vector<SurfaceFormat> surface_formats() {
 }
 
 std::vector<std::string> surface_extensions() {
-  return {"x3p", "dat", "csv", "txt", "asc", "xyz", "al3d", "plu", "apx", "sur", "nms", "frt", "spm", "001", "di", "mi", "opd", "tmd", "hfm"};
+  return {"x3p", "dat", "csv", "txt", "asc", "xyz", "al3d", "plu", "apx", "sur", "nms", "frt", "spm", "001", "di", "mi", "opd", "opdx", "tmd", "hfm"};
 }
 
 void convert_to_x3p(const std::string& input, const std::string& output, const SurfaceReadOptions& options) {
