@@ -1,4 +1,5 @@
-# libFuzzer harnesses for the mesh and point-cloud readers (docs/core.md, "Fuzzing"). A standalone
+# libFuzzer harnesses for the mesh, point-cloud and height-data readers (docs/core.md, "Fuzzing";
+# docs/roughness.md for the height formats). A standalone
 # project, not part of the default build or of ctest:
 #   fuzz/build.sh            (configures build-fuzz/ with clang++-14 and builds every harness)
 # The reader sources are compiled here again with coverage instrumentation and ASan + UBSan.
@@ -53,4 +54,43 @@ foreach(f gltf 3mf ply obj xyz)
   if(f STREQUAL "3mf")
     target_link_libraries(fuzz_${f} PRIVATE z)
   endif()
+endforeach()
+
+# The height-data readers of the roughness module (docs/roughness.md, "Readers and writers"): one harness per
+# format, the same source with the file extension compiled in (formats without a signature go by extension).
+add_library(fuzz_surface_readers STATIC
+  ${ROOT}/modules/roughness/src/height_map.cpp
+  ${ROOT}/modules/roughness/src/x3p.cpp
+  ${ROOT}/modules/roughness/src/metropro.cpp
+  ${ROOT}/modules/roughness/src/grid_text.cpp
+  ${ROOT}/modules/roughness/src/xyz.cpp
+  ${ROOT}/modules/roughness/src/profile_text.cpp
+  ${ROOT}/modules/roughness/src/gwyddion_text.cpp
+  ${ROOT}/modules/roughness/src/al3d.cpp
+  ${ROOT}/modules/roughness/src/sensofar_plu.cpp
+  ${ROOT}/modules/roughness/src/digital_surf_sur.cpp
+  ${ROOT}/modules/roughness/src/nanofocus_nms.cpp
+  ${ROOT}/modules/roughness/src/truemap_tmd.cpp
+  ${ROOT}/modules/roughness/src/frt.cpp
+  ${ROOT}/modules/roughness/src/nanoscope.cpp
+  ${ROOT}/modules/roughness/src/molecular_imaging_mi.cpp
+  ${ROOT}/modules/roughness/src/wyko_opd.cpp
+  ${ROOT}/modules/roughness/src/bruker_opdx.cpp
+  ${ROOT}/modules/roughness/src/hfm.cpp
+  ${ROOT}/modules/roughness/src/surface_io.cpp
+  ${ROOT}/modules/roughness/src/internal/text_io.cpp
+  ${ROOT}/modules/roughness/src/internal/reader_util.cpp
+  ${ROOT}/modules/roughness/src/internal/md5.cpp)
+target_include_directories(fuzz_surface_readers PUBLIC ${ROOT}/modules/roughness/include ${ROOT}/modules/roughness/src
+  ${ROOT}/modules/core/include)
+target_include_directories(fuzz_surface_readers SYSTEM PRIVATE ${ZIP_INCLUDE_DIR} ${PUGIXML_INCLUDE_DIR})
+target_compile_options(fuzz_surface_readers PUBLIC ${SANITIZE} -g -O1)
+target_compile_options(fuzz_surface_readers PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(fuzz_surface_readers PUBLIC Eigen3::Eigen ${ZIP_LIBRARY} ${PUGIXML_LIBRARY})
+foreach(ext al3d plu sur nms frt di mi opd opdx tmd hfm txt x3p dat)
+  add_executable(fuzz_surface_${ext} fuzz_surface.cpp)
+  target_compile_definitions(fuzz_surface_${ext} PRIVATE FUZZ_SURFACE_EXT="${ext}")
+  target_link_libraries(fuzz_surface_${ext} PRIVATE fuzz_surface_readers)
+  target_compile_options(fuzz_surface_${ext} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_surface_${ext} PRIVATE -fsanitize=fuzzer ${SANITIZE})
 endforeach()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer harnesses (fuzz_gltf, fuzz_3mf, fuzz_ply, fuzz_obj, fuzz_xyz) in build-fuzz/
+# Builds the libFuzzer harnesses (fuzz_gltf, fuzz_3mf, fuzz_ply, fuzz_obj, fuzz_xyz, fuzz_surface_<ext>) in build-fuzz/
 # with clang++-14, -fsanitize=fuzzer,address,undefined. Not part of the default build or of ctest.
 #   fuzz/build.sh                 then e.g. fuzz/run.sh ply 300
 # Environment: GRAINSHAPE_FUZZ_DIR (build-fuzz), GRAINSHAPE_FUZZ_JOBS (2).

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Runs one harness (gltf, 3mf, ply, obj, xyz) for SECONDS (default 300) at lowest priority, seeded with
-# the matching files of tests/data/readers, tests/data/bad and examples/grains (copied into
-# build-fuzz/corpus/<format>, which keeps growing across runs). Findings land in build-fuzz/artifacts/<format>/.
+# Runs one harness (gltf, 3mf, ply, obj, xyz; height data: surface_<ext> for ext in al3d plu sur nms frt di
+# mi opd opdx tmd hfm txt x3p dat) for SECONDS (default 300) at lowest priority, seeded with the matching files
+# of tests/data/readers, tests/data/bad, examples/grains, tests/data/roughness(/formats) and
+# ../shared/data/roughness(/formats) (copied into build-fuzz/corpus/<format>, which keeps growing across runs).
+# Findings land in build-fuzz/artifacts/<format>/.
 #   fuzz/run.sh ply 300 [extra libFuzzer flags...]
+#   fuzz/run.sh surface_al3d 120
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fmt=$1
@@ -17,9 +20,11 @@ case $fmt in
   ply) globs="*.ply" ;;
   obj) globs="*.obj" ;;
   xyz) globs="*.xyz *.pwn" ;;
+  surface_*) globs="*.${fmt#surface_}" ;;
   *) echo "unknown format $fmt" >&2; exit 2 ;;
 esac
-for d in tests/data/readers tests/data/bad examples/grains tests/data/roughness; do
+for d in tests/data/readers tests/data/bad examples/grains tests/data/roughness tests/data/roughness/formats \
+  ../shared/data/roughness ../shared/data/roughness/formats; do
   for g in $globs; do
     for f in "$d"/$g; do [ -f "$f" ] && cp "$f" "$corpus/seed_$(basename "$f" | tr ' ' _)"; done
   done

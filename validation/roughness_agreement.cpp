@@ -11,6 +11,11 @@
 // gwy_data_field_get_stats, _get_min_max, _get_surface_slope, _get_surface_area, and the Gaussian filter
 // gwy_data_field_filter_gaussian with σ = αλc/√(2π) against ours away from the borders).
 //
+// The instrument-format readers (../shared/data/roughness/formats, SurfaceTopography's example files) are compared
+// with the grid sizes, physical sizes and RMS heights SurfaceTopography's tests (test/IO/test_<format>.py) state
+// for those files. Gwyddion cannot take part there: Debian's libgwyddion20 has the processing library but not
+// Gwyddion's file modules (they come with the gwyddion application package), so no live read is possible.
+//
 // Usage: roughness_agreement OUT.csv [SHARED_DATA_DIR]  (default: the ../shared/data beside the source
 // tree). When the shared files are absent the shared rows are skipped with a note on stderr; the
 // synthetic rows are always written.
@@ -26,6 +31,7 @@
 #include <grainshape/roughness/metropro.h>
 #include <grainshape/roughness/profile_parameters.h>
 #include <grainshape/roughness/profile_text.h>
+#include <grainshape/roughness/surface_io.h>
 #include <grainshape/roughness/x3p.h>
 
 #include <algorithm>
@@ -227,6 +233,115 @@ void shared_rows(const std::filesystem::path& dir) {
   }
 }
 
+/// SurfaceTopography's rms_height_from_profile: every line along x minus its own mean, RMS over all points.
+double rms_profile(const HeightMap& m) {
+  double s = 0;
+  long long n = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    double mean = 0;
+    long long k = 0;
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) mean += m.z(i, j), ++k;
+    if (k == 0) continue;
+    mean /= double(k);
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) s += (m.z(i, j) - mean) * (m.z(i, j) - mean), ++n;
+  }
+  return std::sqrt(s / double(n));
+}
+
+HeightMap transposed(const HeightMap& m) {
+  HeightMap t = m;
+  t.z = m.z.transpose();
+  if (m.has_mask()) t.valid = m.valid.transpose();
+  std::swap(t.dx, t.dy);
+  return t;
+}
+
+/// The instrument samples against SurfaceTopography's test values (lengths converted to the unit they print).
+void format_rows(const std::filesystem::path& dir) {
+  const auto have = [&](const char* f) {
+    if (std::filesystem::exists(dir / f)) return true;
+    std::fprintf(stderr, "roughness_agreement: %s absent: its rows skipped\n", (dir / f).string().c_str());
+    return false;
+  };
+  const auto map = [&](const char* f) { return std::get<HeightMap>(read_surface((dir / f).string())); };
+  ArealOptions ao;
+  ao.autocorrelation = false;
+  FormOptions curv;
+  curv.type = FormType::Polynomial;
+  curv.degree = 2;
+  const char* st = "SurfaceTopography";
+  const char* raw = "mean removed";
+  const char* prof = "each line along x minus its mean";
+  const char* quad = "quadratic (detrend 'curvature') removed";
+  if (have("al3d-1.al3d")) {
+    const HeightMap m = map("al3d-1.al3d");
+    const char* s = "al3d-1.al3d";
+    row(s, st, "physical size x [m]", m.dx * double(m.cols()), "8.76054e-05", "200 points");
+    row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.000129655992", "296 points");
+    const char* f32 = "SurfaceTopography sums in float32 (the file's type): tolerance 5e-6, numpy float64 = ours to 1e-12";
+    row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "exact", f32, 7.688266102603082e-06, 5e-6);
+    row(s, st, "rms_height_from_profile x [m]", rms_profile(m), "exact", f32, 3.915731160953795e-06, 5e-6);
+    row(s, st, "rms_height_from_profile y [m]", rms_profile(transposed(m)), "exact", f32, 6.620876133506353e-06, 5e-6);
+  }
+  if (have("plu-1.plu")) {
+    const HeightMap m = map("plu-1.plu");
+    const HeightMap c = remove_form(m, curv).residual;
+    const char* s = "plu-1.plu";
+    row(s, st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "1274.880066", "768 points");
+    row(s, st, "physical size y [um]", 1e6 * m.dy * double(m.rows()), "956.160049", "576 points");
+    row(s, st, "rms_height_from_area [um]", 1e6 * areal_parameters(m, ao).Sq, "2.834391", raw);
+    row(s, st, "rms_height_from_profile [um]", 1e6 * rms_profile(m), "2.833895", prof);
+    row(s, st, "rms_height_from_area [um]", 1e6 * areal_parameters(c, ao).Sq, "0.01818", quad);
+    row(s, st, "rms_height_from_profile [um]", 1e6 * rms_profile(c), "0.018167", quad);
+  }
+  if (have("frt-1.frt")) {
+    const HeightMap m = map("frt-1.frt");
+    const HeightMap c = remove_form(m, curv).residual;
+    const char* s = "frt-1.frt";
+    row(s, st, "physical size x [m]", m.dx * double(m.cols()), "0.012", "500 points");
+    row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.012", "500 points");
+    const char* unexplained = "NOT reproduced: the layout of their reader gives ours (numpy too); docs/roughness.md FRT";
+    row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "2.047476e-05", unexplained);
+    row(s, st, "rms_height_from_profile [m]", rms_profile(m), "1.23256e-05", unexplained);
+    row(s, st, "rms_height_from_area [m]", areal_parameters(c, ao).Sq, "3.463934e-06", unexplained);
+    row(s, st, "rms_height_from_profile [m]", rms_profile(c), "1.248258e-06", unexplained);
+  }
+  if (have("sur-2.sur")) {
+    const HeightMap m = map("sur-2.sur");
+    row("sur-2.sur", st, "non-measured points", double(m.z.size() - valid_count(m)), "exact", "special points below zmin", 117, 0);
+  }
+  if (have("mi-1.mi")) {
+    const HeightMap m = map("mi-1.mi");
+    row("mi-1.mi", st, "physical size x [m]", m.dx * double(m.cols()), "2e-05", "256 points");
+    row("mi-1.mi", st, "heights[0, 0] [um]", 1e6 * m.z(0, 0), "-0.4986900329589844", "Topography channel, y up");
+  }
+  if (have("opd-1.opd")) {
+    const HeightMap m = map("opd-1.opd");
+    row("opd-1.opd", st, "physical size x [mm]", 1e3 * m.dx * double(m.cols()), "0.125909140", "640 points");
+    row("opd-1.opd", st, "physical size y [mm]", 1e3 * m.dy * double(m.rows()), "0.094431855", "480 points");
+  }
+  if (have("tmd-1.tmd")) {
+    const HeightMap m = map("tmd-1.tmd");
+    row("tmd-1.tmd", st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "exact", "their rtol 1e-3", 18.9566, 1e-3);
+  }
+  if (have("hfm-1.hfm")) {
+    const Profile p = std::get<Profile>(read_surface((dir / "hfm-1.hfm").string()));
+    row("hfm-1.hfm", st, "physical size [mm]", 1e3 * p.dx * double(p.size()), "4.8", "9600 points");
+    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(p).Rq, "exact", "mean removed; their rtol 1e-3",
+        0.000906, 1e-3);
+    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(remove_form(p, 2)).Rq, "exact",
+        "quadratic removed; their rtol 1e-3", 0.000138, 1e-3);
+  }
+  for (const char* g : {"gwyddion-export-english.txt", "gwyddion-export-german.txt"})
+    if (have(g)) {
+      const HeightMap m = map(g);
+      row(g, st, "physical size x [m]", m.dx * double(m.cols()), "exact", "12.34 um in the header", 12.34e-6);
+      row(g, st, "physical size y [m]", m.dy * double(m.rows()), "exact", "5678.9 nm in the header", 5678.9e-9);
+    }
+}
+
 void synthetic_rows() {
   using std::numbers::pi;
   // z = A sin(2πx/λ) on 64 × 1024 nodes, λ = 128 dx: whole periods, so the discrete means are the exact ones.
@@ -275,6 +390,7 @@ int main(int argc, char** argv) {
 #endif
   try {
     if (std::filesystem::is_directory(dir)) shared_rows(dir);
+    if (std::filesystem::is_directory(dir / "formats")) format_rows(dir / "formats");
     else std::fprintf(stderr, "roughness_agreement: %s absent: shared-file rows skipped\n", dir.string().c_str());
     synthetic_rows();
 #ifdef GRAINSHAPE_HAVE_GWYDDION
