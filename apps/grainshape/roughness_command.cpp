@@ -197,6 +197,9 @@ CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& o) {
       ->check(CLI::Range(0, 2));
   cmd->add_option("--slope", o.slope, "Sdq/Rdq difference scheme: forward (default), common, central, shape; profiles: forward, central, seven");
   cmd->add_option("--json", o.json_path, "Write the JSON report to this file instead of stdout");
+  cmd->add_option("--dx", o.dx, "Column step of text matrices whose file states none (a '# dx=' line wins)")->check(positive);
+  cmd->add_option("--dy", o.dy, "Row step of such text matrices (default: --dx)")->check(positive);
+  cmd->add_option("--units", o.units, "Length unit of --dx, --dy and the heights of such text matrices (m, mm, um, nm)");
   cmd->add_option("--channel", o.channel,
                   "Channel of multi-channel files (AFM height, phase, ...): a name or an index (0 = first, the default)");
   return cmd;
@@ -227,6 +230,10 @@ int run_roughness(const RoughnessCommandOptions& o) {
     std::cerr << "grainshape: --robust-order needs --robust\n";
     return exit_usage;
   }
+  if ((o.dy > 0 || !o.units.empty()) && !(o.dx > 0)) {
+    std::cerr << "grainshape: --dy and --units need --dx (they describe text matrices without a step)\n";
+    return exit_usage;
+  }
   if (o.robust && !(o.lambda_c > 0)) {
     std::cerr << "grainshape: --robust needs --lc (the robust filter is an L-filter)\n";
     return exit_usage;
@@ -238,7 +245,12 @@ int run_roughness(const RoughnessCommandOptions& o) {
   bool failed = false;
   for (const std::string& path : o.files) {
     try {
-      rh::Surface s = rh::read_surface(path, {o.channel});
+      rh::SurfaceReadOptions ro;
+      ro.channel = o.channel;
+      ro.dx = o.dx;
+      ro.dy = o.dy;
+      ro.units = o.units;
+      rh::Surface s = rh::read_surface(path, ro);
       if (auto* m = std::get_if<rh::HeightMap>(&s)) {
         if (!areal_slope) throw InvalidInputError("--slope " + o.slope + " applies to profiles only");
         doc["surfaces"].push_back(areal(path, *m, o, *form, *areal_slope));

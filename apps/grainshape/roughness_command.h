@@ -21,6 +21,9 @@ struct RoughnessCommandOptions {
   std::string slope = "forward"; ///< forward, common, central, shape (areal); forward, central, seven (profiles)
   std::string json_path;      ///< empty = stdout
   std::string channel;        ///< --channel: name or index of the channel of multi-channel files; empty = the first
+  double dx = 0;              ///< --dx: column step of text matrices that state none; 0 = none given
+  double dy = 0;              ///< --dy: their row step; 0 = dx
+  std::string units;          ///< --units: their length unit
 };
 
 /// Registers the subcommand and its options on `app`; returns it (test ->parsed() after parsing).

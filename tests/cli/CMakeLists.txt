@@ -66,7 +66,7 @@ if(TARGET grainshape::fidelity)
 endif()
 # Instrument height formats (roughness module): tests/cli/roughness_formats_cli_test.py, sharing cli_test.py's helpers.
 if(TARGET grainshape::roughness)
-  foreach(case roughness_formats_local roughness_channels roughness_formats_listed convert_height_to_x3p
+  foreach(case roughness_formats_local roughness_channels roughness_formats_listed roughness_text_step convert_height_to_x3p
                convert_channel_to_x3p roughness_truncated_formats)
     add_test(NAME cli.${case}
       COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/roughness_formats_cli_test.py

@@ -78,6 +78,18 @@ def test_roughness_formats_listed():
         check(name in rows and "not read:" in rows[name], f"{name} not listed as refused:\n{p.stdout}")
 
 
+def test_roughness_text_step():
+    bare = os.path.join(WORK, "bare.txt")
+    with open(bare, "w") as f:
+        f.write("1 2 3 4\n2 3 4 5\n3 4 5 7\n")
+    doc, p = roughness_json(bare, expect=2)
+    check("no sampling step" in one_error_line(p, bare), "a matrix without a step is refused")
+    doc, _ = roughness_json("--dx", "0.5", "--units", "um", "--form", "none", bare)
+    s = doc["surfaces"][0]
+    check(s["dx"] == 0.5 and s["dy"] == 0.5 and s["units"] == "um", f"--dx: {s['dx']} {s['dy']} {s['units']}")
+    run("roughness", "--dy", "1", bare, expect=1)
+
+
 def test_convert_height_to_x3p():
     src = os.path.join(LOCAL, "al3d-1.al3d")
     out = os.path.join(WORK, "al3d.x3p")

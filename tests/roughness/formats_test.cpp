@@ -373,3 +373,27 @@ TEST_CASE("opdx-3.opdx: a Dektak line scan in Bruker OPDx", "[roughness][formats
   CHECK(r.metadata.vendor == "Bruker");
   CHECK(r.metadata.date == "2/11/2021 11:39:13 PM");
 }
+
+TEST_CASE("a plain text matrix takes a given step; the file's own step wins", "[roughness][formats][text]") {
+  const std::string bare = (roughness_test::scratch() / "bare.txt").string();
+  {
+    std::ofstream f(bare);
+    f << "1 2 3\n4 5 6\n";
+  }
+  CHECK_THROWS_AS(read_surface(bare), grainshape::IOError); // "no sampling step"
+  SurfaceReadOptions o;
+  o.dx = 2e-6;
+  o.units = "m";
+  const HeightMap m = std::get<HeightMap>(read_surface(bare, o));
+  CHECK(m.dx == 2e-6);
+  CHECK(m.dy == 2e-6);
+  CHECK(m.units == "m");
+  const std::string stated = (roughness_test::scratch() / "stated.txt").string();
+  {
+    std::ofstream f(stated);
+    f << "# dx=0.5; units=mm\n1 2 3\n4 5 6\n";
+  }
+  const HeightMap s = std::get<HeightMap>(read_surface(stated, o));
+  CHECK(s.dx == 0.5);
+  CHECK(s.units == "mm");
+}

@@ -163,6 +163,19 @@ Surface read_surface(const std::string& path, const SurfaceReadOptions& options)
   }
   if (format == "text") {
     if (looks_like_profile(path)) return read_profile_text(path);
+    if (options.dx > 0) {
+      // A step given by the caller fills in for a file without one; the file's own '# dx=' line wins.
+      try {
+        return read_grid_text(path);
+      } catch (const IOError& e) {
+        if (std::string(e.what()).find("no sampling step") == std::string::npos) throw;
+      }
+      GridTextOptions g;
+      g.dx = options.dx;
+      g.dy = options.dy;
+      g.units = options.units;
+      return read_grid_text(path, g);
+    }
     return read_grid_text(path);
   }
   internal::fail(path, "unknown height-data format: no known signature and extension '." + internal::extension(path) +
