@@ -24,13 +24,15 @@ struct Sample {
 
 std::vector<Sample> samples() {
   std::vector<Sample> s;
-  for (const char* n : {"al3d-1.al3d", "tmd-1.tmd", "opdx-3.opdx"}) s.push_back({roughness_test::test_data(std::string("formats/") + n), false});
+  for (const char* n : {"al3d-1.al3d", "tmd-1.tmd", "opdx-3.opdx"})
+    s.push_back({roughness_test::test_data(std::string("formats/") + n), false});
   s.push_back({roughness_test::test_data("formats/nms-1.nms"), false, 3468 + 2 * 512 * 512});
   for (const char* n : {"hfm-1.hfm", "gwyddion-export-english.txt", "gwyddion-export-german.txt"})
     s.push_back({roughness_test::test_data(std::string("formats/") + n), true});
   for (const char* n : {"di-1.di", "frt-1.frt", "mi-1.mi", "opd-1.opd", "plu-1.plu", "sur-2.sur"}) {
     const std::string p = roughness_test::shared_file(std::string("formats/") + n);
-    if (std::filesystem::exists(p)) s.push_back({p, false, std::string(n) == "plu-1.plu" ? 500 + 8 + 4 * 768 * 576 : 0});
+    if (std::filesystem::exists(p))
+      s.push_back({p, false, std::string(n) == "plu-1.plu" ? 500 + 8 + 4 * 768 * 576 : 0});
     else WARN(p << " absent: its corruption cases are skipped");
   }
   return s;

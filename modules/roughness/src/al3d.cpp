@@ -24,14 +24,16 @@ HeightMap read_al3d(const std::string& path) {
   const auto tag = [&](std::size_t k) {
     const std::size_t o = magic.size() + k * tag_size;
     b.need(o, tag_size, "header tag " + std::to_string(k));
-    if (data[o + 50] != '\r' || data[o + 51] != '\n') fail(path, "corrupt header: tag " + std::to_string(k) + " lacks its CR LF");
+    if (data[o + 50] != '\r' || data[o + 51] != '\n')
+      fail(path, "corrupt header: tag " + std::to_string(k) + " lacks its CR LF");
     return std::pair{b.text(o, 20), b.text(o + 20, 30)};
   };
   const auto [k0, version] = tag(0);
   const auto [k1, count_text] = tag(1);
   if (k0 != "Version" || k1 != "TagCount") fail(path, "corrupt header: expected the Version and TagCount tags");
   double count = 0;
-  if (!internal::parse_double(count_text, count) || count < 0 || count > 10000) fail(path, "corrupt header: bad TagCount");
+  if (!internal::parse_double(count_text, count) || count < 0 || count > 10000)
+    fail(path, "corrupt header: bad TagCount");
   for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) tags.insert(tag(k + 2));
   const auto number = [&](const char* key, bool required, double fallback = 0) {
     const auto it = tags.find(key);
@@ -40,7 +42,8 @@ HeightMap read_al3d(const std::string& path) {
       return fallback;
     }
     double v = 0;
-    if (!internal::parse_double(it->second, v)) fail(path, std::string("header tag ") + key + " is not a number: '" + it->second + "'");
+    if (!internal::parse_double(it->second, v))
+      fail(path, std::string("header tag ") + key + " is not a number: '" + it->second + "'");
     return v;
   };
   const double cols = number("Cols", true), rows = number("Rows", true);
@@ -52,7 +55,8 @@ HeightMap read_al3d(const std::string& path) {
   internal::check_step(path, dy, "PixelSizeYMeter");
   const double offset = number("DepthImageOffset", true);
   if (offset < 0 || offset != std::floor(offset) || offset > 1e15) fail(path, "bad DepthImageOffset");
-  const float invalid = static_cast<float>(number("InvalidPixelValue", false, std::numeric_limits<double>::quiet_NaN()));
+  const float invalid =
+      static_cast<float>(number("InvalidPixelValue", false, std::numeric_limits<double>::quiet_NaN()));
   // Rows are padded to a multiple of 8 values when the texture image follows them at that stride.
   long long stride = nx;
   const double texture = number("TextureImageOffset", false, 0);
@@ -63,12 +67,14 @@ HeightMap read_al3d(const std::string& path) {
   // The texture planes (one byte per plane and point) follow; a file cut inside them is truncated too.
   const double planes = number("NumberOfPlanes", false, 0);
   if (texture > 0 && planes > 0 && planes < 64)
-    b.need(static_cast<std::size_t>(texture), static_cast<std::size_t>(planes) * static_cast<std::size_t>(stride * ny), "the texture image");
+    b.need(static_cast<std::size_t>(texture), static_cast<std::size_t>(planes) * static_cast<std::size_t>(stride * ny),
+           "the texture image");
   std::vector<double> z(static_cast<std::size_t>(nx * ny));
   for (long long i = 0; i < ny; ++i)
     for (long long j = 0; j < nx; ++j) {
       const float v = b.le<float>(start + 4 * static_cast<std::size_t>(i * stride + j), "the depth image");
-      z[static_cast<std::size_t>(i * nx + j)] = (v == invalid || !std::isfinite(v)) ? std::numeric_limits<double>::quiet_NaN() : v;
+      z[static_cast<std::size_t>(i * nx + j)] =
+          (v == invalid || !std::isfinite(v)) ? std::numeric_limits<double>::quiet_NaN() : v;
     }
   HeightMap m = internal::grid_from_values(path, std::move(z), ny, nx, dx, dy);
   m.metadata.format = "Alicona AL3D";

@@ -17,19 +17,38 @@ constexpr std::string_view magic("VCA DATA\x01\x00\x00\x55", 12);
 
 // Item type ids.
 enum : int {
-  t_matrix = 0x00, t_bool = 0x01, t_i16 = 0x04, t_u16 = 0x05, t_i32 = 0x06, t_u32 = 0x07, t_i64 = 0x0A, t_u64 = 0x0B,
-  t_f32 = 0x0C, t_f64 = 0x0D, t_type_id = 0x0E, t_string = 0x12, t_quantity = 0x13, t_time = 0x15, t_unit = 0x18,
-  t_double_array = 0x40, t_string_list = 0x42, t_anon_matrix = 0x45, t_raw = 0x46, t_raw_2d = 0x47, t_pos_raw = 0x7C,
-  t_container = 0x7D, t_end = 0x7F
+  t_matrix = 0x00,
+  t_bool = 0x01,
+  t_i16 = 0x04,
+  t_u16 = 0x05,
+  t_i32 = 0x06,
+  t_u32 = 0x07,
+  t_i64 = 0x0A,
+  t_u64 = 0x0B,
+  t_f32 = 0x0C,
+  t_f64 = 0x0D,
+  t_type_id = 0x0E,
+  t_string = 0x12,
+  t_quantity = 0x13,
+  t_time = 0x15,
+  t_unit = 0x18,
+  t_double_array = 0x40,
+  t_string_list = 0x42,
+  t_anon_matrix = 0x45,
+  t_raw = 0x46,
+  t_raw_2d = 0x47,
+  t_pos_raw = 0x7C,
+  t_container = 0x7D,
+  t_end = 0x7F
 };
 
 struct Item {
   int type = -1;
   double number = std::numeric_limits<double>::quiet_NaN(); ///< scalars, quantity and unit values
-  std::string text, symbol;                                  ///< strings; quantity/unit symbols
-  std::vector<std::string> list;                             ///< string lists
-  std::size_t pos = 0, len = 0;                              ///< array/matrix data
-  std::uint32_t xres = 0, yres = 0;                          ///< matrices
+  std::string text, symbol;                                 ///< strings; quantity/unit symbols
+  std::vector<std::string> list;                            ///< string lists
+  std::size_t pos = 0, len = 0;                             ///< array/matrix data
+  std::uint32_t xres = 0, yres = 0;                         ///< matrices
 };
 
 class Parser {
@@ -39,8 +58,7 @@ public:
 
   void run() {
     std::size_t at = magic.size();
-    while (at < b_.size() && item(at, b_.size(), "", 0)) {
-    }
+    while (at < b_.size() && item(at, b_.size(), "", 0)) {}
   }
 
 private:
@@ -66,7 +84,8 @@ private:
   }
   void limit(std::size_t at, std::size_t n, std::size_t end, const char* what) const {
     if (at > end || n > end - at)
-      fail(b_.path(), std::string("truncated or corrupt: ") + what + " at byte " + std::to_string(at) + " runs past its container");
+      fail(b_.path(), std::string("truncated or corrupt: ") + what + " at byte " + std::to_string(at) +
+                          " runs past its container");
   }
 
   /// Reads one item at `at` (inside [.., end)); false at the terminator.
@@ -89,8 +108,7 @@ private:
     case t_raw_2d: {
       const std::size_t n = varlen(at, end), stop = at + n;
       std::size_t p = at;
-      while (p < stop && item(p, stop, path, depth + 1)) {
-      }
+      while (p < stop && item(p, stop, path, depth + 1)) {}
       at = stop;
       return true;
     }
@@ -129,7 +147,10 @@ private:
       at = stop;
       break;
     }
-    case t_time: limit(at, 9, end, "a time stamp"); at += 9; break;
+    case t_time:
+      limit(at, 9, end, "a time stamp");
+      at += 9;
+      break;
     case t_unit: {
       const std::size_t n = varlen(at, end), stop = at + n;
       std::size_t p = at;
@@ -270,7 +291,8 @@ OpdxContent read_bruker_opdx(const std::string& path, const std::string& channel
     const Item& mat = need(path, m, c.prefix + "/Matrix");
     if (mat.xres != cols || mat.yres != rows || mat.len != 4ull * cols * rows)
       fail(path, "matrix of " + c.name + " is " + std::to_string(mat.xres) + " x " + std::to_string(mat.yres) + " (" +
-                     std::to_string(mat.len) + " bytes), the channel says " + std::to_string(cols) + " x " + std::to_string(rows));
+                     std::to_string(mat.len) + " bytes), the channel says " + std::to_string(cols) + " x " +
+                     std::to_string(rows));
     b.need(mat.pos, mat.len, "the matrix");
     std::vector<double> z(static_cast<std::size_t>(cols * rows));
     for (std::size_t k = 0; k < z.size(); ++k) {
@@ -291,8 +313,8 @@ OpdxContent read_bruker_opdx(const std::string& path, const std::string& channel
   const Item& arr = need(path, m, c.prefix + "/Array");
   constexpr std::size_t array_extra = 5; // bytes before the doubles of a double array
   if (arr.len != 8 * n + array_extra)
-    fail(path, "array of " + c.name + " has " + std::to_string(arr.len) + " bytes, " + std::to_string(n) + " points need " +
-                   std::to_string(8 * n + array_extra));
+    fail(path, "array of " + c.name + " has " + std::to_string(arr.len) + " bytes, " + std::to_string(n) +
+                   " points need " + std::to_string(8 * n + array_extra));
   b.need(arr.pos, arr.len, "the array");
   Profile p;
   p.z.resize(static_cast<Eigen::Index>(n));

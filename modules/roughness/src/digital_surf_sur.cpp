@@ -42,7 +42,8 @@ HeightMap read_digital_surf_sur(const std::string& path) {
   if (bits != 16 && bits != 32) fail(path, "unsupported point size of " + std::to_string(bits) + " bits (16 or 32)");
   internal::check_grid_size(path, ny, nx);
   if (points != std::uint32_t(nx) * std::uint32_t(ny))
-    fail(path, "point count " + std::to_string(points) + " differs from " + std::to_string(nx) + " x " + std::to_string(ny));
+    fail(path,
+         "point count " + std::to_string(points) + " differs from " + std::to_string(nx) + " x " + std::to_string(ny));
   internal::check_step(path, dx, "x step");
   internal::check_step(path, dy, "y step");
   if (!std::isfinite(zscale) || zscale == 0) fail(path, "z scale is zero or not a number");
@@ -57,8 +58,8 @@ HeightMap read_digital_surf_sur(const std::string& path) {
       const std::size_t k = std::size_t(i) * nx + j;
       const std::int32_t c = bits == 16 ? b.le<std::int16_t>(start + 2 * k) : b.le<std::int32_t>(start + 4 * k);
       const std::int32_t ti = inversion == 3 ? ny - 1 - i : i, tj = inversion == 2 ? nx - 1 - j : j;
-      z[std::size_t(ti) * nx + tj] = (special_points != 0 && c < zmin) ? std::numeric_limits<double>::quiet_NaN()
-                                                                       : sign * c * zscale * fz;
+      z[std::size_t(ti) * nx + tj] =
+          (special_points != 0 && c < zmin) ? std::numeric_limits<double>::quiet_NaN() : sign * c * zscale * fz;
     }
   HeightMap m = internal::grid_from_values(path, std::move(z), ny, nx, dx * fx, dy * fy);
   m.metadata.format = "Digital Surf SUR";

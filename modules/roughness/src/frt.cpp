@@ -29,11 +29,14 @@ HeightMap read_frt(const std::string& path) {
   bool have_grid = false, have_lengths = false, have_scale = false;
   for (int k = 0; k < blocks; ++k) {
     const std::uint16_t tag = b.le<std::uint16_t>(o, "a block header");
-    const std::uint64_t size = wide ? b.le<std::uint64_t>(o + 2, "a block header") : b.le<std::uint32_t>(o + 2, "a block header");
+    const std::uint64_t size =
+        wide ? b.le<std::uint64_t>(o + 2, "a block header") : b.le<std::uint32_t>(o + 2, "a block header");
     o += wide ? 10 : 6;
     b.need(o, size > data.size() ? data.size() + 1 : static_cast<std::size_t>(size), "block 0x" + std::to_string(tag));
     const auto need_size = [&](std::size_t want) {
-      if (size < want) fail(path, "block " + std::to_string(tag) + " has " + std::to_string(size) + " bytes, needs " + std::to_string(want));
+      if (size < want)
+        fail(path,
+             "block " + std::to_string(tag) + " has " + std::to_string(size) + " bytes, needs " + std::to_string(want));
     };
     if (tag == tag_grid) {
       need_size(12);
@@ -66,7 +69,8 @@ HeightMap read_frt(const std::string& path) {
                    std::to_string(ny) + " points need " + std::to_string(n * bytes));
   std::vector<double> z(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const std::int64_t c = bits == 16 ? std::int64_t(b.le<std::uint16_t>(heights_at + 2 * k)) : b.le<std::int32_t>(heights_at + 4 * k);
+    const std::int64_t c =
+        bits == 16 ? std::int64_t(b.le<std::uint16_t>(heights_at + 2 * k)) : b.le<std::int32_t>(heights_at + 4 * k);
     z[k] = c == 1 ? std::numeric_limits<double>::quiet_NaN() : c * zscale;
   }
   HeightMap m = internal::grid_from_values(path, std::move(z), ny, nx, lx / nx, ly / ny);

@@ -12,7 +12,6 @@ using internal::fail;
 
 bool is_hfm(const std::string& head) { return head.rfind("X;Y;valid", 0) == 0; }
 
-
 Profile read_hfm(const std::string& path) {
   const std::string text = internal::read_file(path);
   if (!is_hfm(text)) fail(path, "not an HFM line scan (no 'X;Y;valid' header)");

@@ -49,7 +49,8 @@ Header parse_header(const std::string& path, const std::string& text) {
     else if (!h.buffers.empty() && key == "bufferRange") internal::parse_double(value, h.buffers.back().range);
     else h.keys.emplace(key, value);
   }
-  if (h.keys["fileType"] != "Image") fail(path, "Molecular Imaging file of type '" + h.keys["fileType"] + "' is not supported (only Image)");
+  if (h.keys["fileType"] != "Image")
+    fail(path, "Molecular Imaging file of type '" + h.keys["fileType"] + "' is not supported (only Image)");
   if (h.data != "BINARY" && h.data != "BINARY_32" && !h.data.empty())
     fail(path, "Molecular Imaging data '" + h.data + "' is not supported (BINARY or BINARY_32)");
   if (h.buffers.empty()) fail(path, "no data buffer (bufferLabel) in the header");

@@ -21,7 +21,8 @@ HeightMap read_nanofocus_nms(const std::string& path) {
   const double zmin = b.le<double>(z_range_at), zmax = b.le<double>(z_range_at + 8);
   const std::uint32_t nx = b.le<std::uint32_t>(grid_at), ny = b.le<std::uint32_t>(grid_at + 4);
   const double dx_nm = b.le<double>(grid_at + 8), dy_nm = b.le<double>(grid_at + 16);
-  if (nx == 0 || ny == 0 || nx > 100000 || ny > 100000) fail(path, "implausible NanoFocus grid " + std::to_string(nx) + " x " + std::to_string(ny));
+  if (nx == 0 || ny == 0 || nx > 100000 || ny > 100000)
+    fail(path, "implausible NanoFocus grid " + std::to_string(nx) + " x " + std::to_string(ny));
   internal::check_grid_size(path, ny, nx);
   internal::check_step(path, dx_nm, "x step");
   internal::check_step(path, dy_nm, "y step");

@@ -113,10 +113,11 @@ HeightMap read_nanoscope(const std::string& path, const std::string& channel) {
   for (std::size_t k = 0; k < h.images.size(); ++k) {
     const Section& s = h.images[k];
     double off = 0, len = 0;
-    if (internal::parse_double(get(s, "data offset"), off) && internal::parse_double(get(s, "data length"), len) && off >= 0 &&
-        len >= 0 && off + len > static_cast<double>(data.size()))
+    if (internal::parse_double(get(s, "data offset"), off) && internal::parse_double(get(s, "data length"), len) &&
+        off >= 0 && len >= 0 && off + len > static_cast<double>(data.size()))
       fail(path, "truncated: channel " + std::to_string(k) + " (" + names[k] + ") needs bytes up to " +
-                     std::to_string(static_cast<long long>(off + len)) + ", the file has " + std::to_string(data.size()));
+                     std::to_string(static_cast<long long>(off + len)) + ", the file has " +
+                     std::to_string(data.size()));
   }
   const Section& img = h.images[index];
   const std::string name = names[index];
@@ -127,7 +128,8 @@ HeightMap read_nanoscope(const std::string& path, const std::string& channel) {
   const long long nx = static_cast<long long>(nx_d), ny = static_cast<long long>(ny_d);
   const double offset = number(path, get(img, "data offset"), "Data offset");
   const int elsize = static_cast<int>(number(path, get(img, "bytes/pixel"), "Bytes/pixel"));
-  if (elsize != 2 && elsize != 4) fail(path, "channel " + name + ": unsupported " + std::to_string(elsize) + " bytes per pixel");
+  if (elsize != 2 && elsize != 4)
+    fail(path, "channel " + name + ": unsupported " + std::to_string(elsize) + " bytes per pixel");
   if (offset < 0 || offset > 1e15) fail(path, "bad Data offset");
 
   // "Scan Size: 500 500 nm" (older files: "500 nm" for square scans).
@@ -160,7 +162,8 @@ HeightMap read_nanoscope(const std::string& path, const std::string& channel) {
     const std::string s = get(h.scanner, "@" + lower(quantity));
     static const std::regex sre(R"(^V\s+([-0-9.eE+]+)\s*(\S*))");
     std::smatch sm;
-    if (!std::regex_search(s, sm, sre)) fail(path, "channel " + name + ": no soft scale '@" + quantity + "' in the scanner list");
+    if (!std::regex_search(s, sm, sre))
+      fail(path, "channel " + name + ": no soft scale '@" + quantity + "' in the scanner list");
     soft = number(path, sm[1], quantity);
     const std::string su = sm[2];
     if (const std::size_t slash = su.find('/'); slash != std::string::npos) unit = su.substr(0, slash);

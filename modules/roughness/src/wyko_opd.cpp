@@ -28,7 +28,8 @@ std::vector<Block> directory(const internal::Bytes& b) {
   const std::string& path = b.path();
   if (!b.starts_with("Directory", 2)) fail(path, "not a Wyko OPD file (no Directory block)");
   const std::int32_t dir_length = b.le<std::int32_t>(20);
-  if (dir_length <= 0 || dir_length % entry_size != 0) fail(path, "corrupt directory: its length is not a multiple of 24");
+  if (dir_length <= 0 || dir_length % entry_size != 0)
+    fail(path, "corrupt directory: its length is not a multiple of 24");
   const std::size_t count = static_cast<std::size_t>(dir_length) / entry_size;
   b.need(2, count * entry_size, "the directory");
   std::vector<Block> blocks;
@@ -87,7 +88,8 @@ HeightMap read_wyko_opd(const std::string& path, const std::string& channel) {
   internal::check_step(path, pixel, "Pixel_size");
   internal::check_step(path, aspect, "Aspect");
   if (a.length < 6) fail(path, "array " + a.name + " is shorter than its 6-byte size header");
-  const int nx = b.le<std::uint16_t>(a.offset), ny = b.le<std::uint16_t>(a.offset + 2), el = b.le<std::uint16_t>(a.offset + 4);
+  const int nx = b.le<std::uint16_t>(a.offset), ny = b.le<std::uint16_t>(a.offset + 2),
+            el = b.le<std::uint16_t>(a.offset + 4);
   if (el != 1 && el != 2 && el != 4) fail(path, "array " + a.name + ": unsupported element size " + std::to_string(el));
   internal::check_grid_size(path, ny, nx);
   const std::size_t n = std::size_t(nx) * ny;

@@ -23,18 +23,20 @@ public:
   /// Fails unless [offset, offset + n) lies inside the file; `what` names the item for the message.
   void need(std::size_t offset, std::size_t n, const std::string& what) const {
     if (offset > data_.size() || n > data_.size() - offset)
-      fail(path_, "truncated: " + what + " needs bytes " + std::to_string(offset) + " to " + std::to_string(offset + n) +
-                      ", the file has " + std::to_string(data_.size()));
+      fail(path_, "truncated: " + what + " needs bytes " + std::to_string(offset) + " to " +
+                      std::to_string(offset + n) + ", the file has " + std::to_string(data_.size()));
   }
 
-  template <class T> [[nodiscard]] T le(std::size_t offset, const char* what = "header") const {
+  template <class T>
+  [[nodiscard]] T le(std::size_t offset, const char* what = "header") const {
     need(offset, sizeof(T), what);
     T v;
     std::memcpy(&v, data_.data() + offset, sizeof(T));
     if constexpr (std::endian::native == std::endian::big) v = byteswap(v);
     return v;
   }
-  template <class T> [[nodiscard]] T be(std::size_t offset, const char* what = "header") const {
+  template <class T>
+  [[nodiscard]] T be(std::size_t offset, const char* what = "header") const {
     need(offset, sizeof(T), what);
     T v;
     std::memcpy(&v, data_.data() + offset, sizeof(T));
@@ -55,7 +57,8 @@ public:
   }
 
 private:
-  template <class T> static T byteswap(T v) {
+  template <class T>
+  static T byteswap(T v) {
     unsigned char b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));
     for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
