@@ -280,7 +280,8 @@ void format_rows(const std::filesystem::path& dir) {
     const char* s = "al3d-1.al3d";
     row(s, st, "physical size x [m]", m.dx * double(m.cols()), "8.76054e-05", "200 points");
     row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.000129655992", "296 points");
-    const char* f32 = "SurfaceTopography sums in float32 (the file's type): tolerance 5e-6, numpy float64 = ours to 1e-12";
+    const char* f32 =
+        "SurfaceTopography sums in float32 (the file's type): tolerance 5e-6, numpy float64 = ours to 1e-12";
     row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "exact", f32, 7.688266102603082e-06, 5e-6);
     row(s, st, "rms_height_from_profile x [m]", rms_profile(m), "exact", f32, 3.915731160953795e-06, 5e-6);
     row(s, st, "rms_height_from_profile y [m]", rms_profile(transposed(m)), "exact", f32, 6.620876133506353e-06, 5e-6);
@@ -302,7 +303,8 @@ void format_rows(const std::filesystem::path& dir) {
     const char* s = "frt-1.frt";
     row(s, st, "physical size x [m]", m.dx * double(m.cols()), "0.012", "500 points");
     row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.012", "500 points");
-    const char* unexplained = "NOT reproduced: the layout of their reader gives ours (numpy too); docs/roughness.md FRT";
+    const char* unexplained =
+        "NOT reproduced: the layout of their reader gives ours (numpy too); docs/roughness.md FRT";
     row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "2.047476e-05", unexplained);
     row(s, st, "rms_height_from_profile [m]", rms_profile(m), "1.23256e-05", unexplained);
     row(s, st, "rms_height_from_area [m]", areal_parameters(c, ao).Sq, "3.463934e-06", unexplained);
@@ -310,7 +312,8 @@ void format_rows(const std::filesystem::path& dir) {
   }
   if (have("sur-2.sur")) {
     const HeightMap m = map("sur-2.sur");
-    row("sur-2.sur", st, "non-measured points", double(m.z.size() - valid_count(m)), "exact", "special points below zmin", 117, 0);
+    row("sur-2.sur", st, "non-measured points", double(m.z.size() - valid_count(m)), "exact",
+        "special points below zmin", 117, 0);
   }
   if (have("mi-1.mi")) {
     const HeightMap m = map("mi-1.mi");
@@ -324,13 +327,14 @@ void format_rows(const std::filesystem::path& dir) {
   }
   if (have("tmd-1.tmd")) {
     const HeightMap m = map("tmd-1.tmd");
-    row("tmd-1.tmd", st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "exact", "their rtol 1e-3", 18.9566, 1e-3);
+    row("tmd-1.tmd", st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "exact", "their rtol 1e-3", 18.9566,
+        1e-3);
   }
   if (have("hfm-1.hfm")) {
     const Profile p = std::get<Profile>(read_surface((dir / "hfm-1.hfm").string()));
     row("hfm-1.hfm", st, "physical size [mm]", 1e3 * p.dx * double(p.size()), "4.8", "9600 points");
-    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(p).Rq, "exact", "mean removed; their rtol 1e-3",
-        0.000906, 1e-3);
+    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(p).Rq, "exact",
+        "mean removed; their rtol 1e-3", 0.000906, 1e-3);
     row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(remove_form(p, 2)).Rq, "exact",
         "quadratic removed; their rtol 1e-3", 0.000138, 1e-3);
   }

@@ -170,8 +170,9 @@ Json profile(const std::string& path, const rh::Profile& prof, const RoughnessCo
 } // namespace
 
 CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& o) {
-  CLI::App* cmd = app.add_subcommand("roughness", "Roughness parameters of height maps and profiles (X3P, MetroPro, AL3D, PLU, SUR, "
-                                                  "NanoScope, OPD, ...: grainshape formats lists them)");
+  CLI::App* cmd = app.add_subcommand("roughness",
+                                     "Roughness parameters of height maps and profiles (X3P, MetroPro, AL3D, PLU, SUR, "
+                                     "NanoScope, OPD, ...: grainshape formats lists them)");
   cmd->add_option("files", o.files, "Height-map or profile files")->required();
   cmd->add_option("--form", o.form, "Form removed first: none, mean, plane (default), poly2 (curvature), poly<N>, sphere, cylinder");
   const auto positive = CLI::Validator(
@@ -197,11 +198,14 @@ CLI::App* add_roughness_command(CLI::App& app, RoughnessCommandOptions& o) {
       ->check(CLI::Range(0, 2));
   cmd->add_option("--slope", o.slope, "Sdq/Rdq difference scheme: forward (default), common, central, shape; profiles: forward, central, seven");
   cmd->add_option("--json", o.json_path, "Write the JSON report to this file instead of stdout");
-  cmd->add_option("--dx", o.dx, "Column step of text matrices whose file states none (a '# dx=' line wins)")->check(positive);
+  cmd->add_option("--dx", o.dx, "Column step of text matrices whose file states none (a '# dx=' line wins)")
+      ->check(positive);
   cmd->add_option("--dy", o.dy, "Row step of such text matrices (default: --dx)")->check(positive);
-  cmd->add_option("--units", o.units, "Length unit of --dx, --dy and the heights of such text matrices (m, mm, um, nm)");
-  cmd->add_option("--channel", o.channel,
-                  "Channel of multi-channel files (AFM height, phase, ...): a name or an index (0 = first, the default)");
+  cmd->add_option("--units", o.units,
+                  "Length unit of --dx, --dy and the heights of such text matrices (m, mm, um, nm)");
+  cmd->add_option(
+      "--channel", o.channel,
+      "Channel of multi-channel files (AFM height, phase, ...): a name or an index (0 = first, the default)");
   return cmd;
 }
 
@@ -309,7 +313,8 @@ bool is_height_data(const std::string& path) {
 
 void print_surface_formats() {
   const std::vector<rh::SurfaceFormat> formats = rh::surface_formats();
-  std::vector<std::vector<std::string>> rows = {{"height format", "extensions", "read", "write", "channels", "metadata kept"}};
+  std::vector<std::vector<std::string>> rows = {
+      {"height format", "extensions", "read", "write", "channels", "metadata kept"}};
   for (const rh::SurfaceFormat& f : formats)
     rows.push_back({f.name, f.extensions, f.read ? "yes" : "no", f.write ? "yes" : "no", f.channels ? "yes" : "no",
                     f.read ? f.metadata : "not read: " + f.metadata});
@@ -325,7 +330,8 @@ void print_surface_formats() {
     }
     std::cout << line << '\n';
   }
-  std::cout << "(read by grainshape roughness; grainshape convert FILE OUT.x3p writes any readable one as X3P)\n" << std::flush;
+  std::cout << "(read by grainshape roughness; grainshape convert FILE OUT.x3p writes any readable one as X3P)\n"
+            << std::flush;
 }
 
 } // namespace grainshape::cli

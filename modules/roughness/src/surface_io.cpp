@@ -50,10 +50,15 @@ bool starts(const std::string& s, std::string_view magic, std::size_t at = 0) {
 
 /// Formats recognised but not read, and why.
 const char* refusal(const std::string& format) {
-  if (format == "mnt") return "Digital Surf MountainsMap .mnt documents (OLE containers with compressed studiables) are not read; export the studiable as .sur or .x3p";
-  if (format == "datx") return "Zygo DATX (HDF5) is not read: this build has no HDF5 reader; export as MetroPro .dat or X3P from Mx";
-  if (format == "vk4") return "Keyence VK4/VK6 files are not read (undocumented layout); export as CSV or X3P from the VK analyser";
-  if (format == "lext") return "Olympus LEXT files (TIFF with private tags) are not read; export as CSV from the LEXT software";
+  if (format == "mnt")
+    return "Digital Surf MountainsMap .mnt documents (OLE containers with compressed studiables) are not read; export "
+           "the studiable as .sur or .x3p";
+  if (format == "datx")
+    return "Zygo DATX (HDF5) is not read: this build has no HDF5 reader; export as MetroPro .dat or X3P from Mx";
+  if (format == "vk4")
+    return "Keyence VK4/VK6 files are not read (undocumented layout); export as CSV or X3P from the VK analyser";
+  if (format == "lext")
+    return "Olympus LEXT files (TIFF with private tags) are not read; export as CSV from the LEXT software";
   if (format == "gwy") return "Gwyddion .gwy files are not read; use Gwyddion's File > Export Text (read here) or X3P";
   return nullptr;
 }
@@ -75,7 +80,8 @@ std::string detect_surface_format(const std::string& path) {
   }
   if (h.size() >= 4) {
     const auto* p = reinterpret_cast<const unsigned char*>(h.data());
-    const std::uint32_t be = (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+    const std::uint32_t be =
+        (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
     if (be == 0x881B036F || be == 0x881B0370 || be == 0x881B0371) return "metropro";
   }
   if (starts(h, std::string_view("AliconaImaging\0\r\n", 17))) return "al3d";
@@ -190,19 +196,21 @@ std::vector<std::string> surface_channels(const std::string& path) {
   if (format == "opdx") return bruker_opdx_channels(path);
   if (const char* why = refusal(format)) internal::fail(path, why);
   const Surface s = read_surface(path);
-  const SurfaceMetadata& m = std::holds_alternative<HeightMap>(s) ? std::get<HeightMap>(s).metadata : std::get<Profile>(s).metadata;
+  const SurfaceMetadata& m =
+      std::holds_alternative<HeightMap>(s) ? std::get<HeightMap>(s).metadata : std::get<Profile>(s).metadata;
   return m.channels.empty() ? std::vector<std::string>{""} : m.channels;
 }
 
 std::vector<SurfaceFormat> surface_formats() {
   const std::string basic = "heights (m), steps";
   return {
-      {"x3p", "x3p", "ISO 25178-72 / ISO 5436-2 XML 3D surface profile (OpenGPS; most instruments export it)", true, true, false,
-       basic + ", mask; writes vendor, instrument, date, channel into Record2"},
+      {"x3p", "x3p", "ISO 25178-72 / ISO 5436-2 XML 3D surface profile (OpenGPS; most instruments export it)", true,
+       true, false, basic + ", mask; writes vendor, instrument, date, channel into Record2"},
       {"metropro", "dat", "Zygo MetroPro binary (NewView, GPI interferometers)", true, false, false, basic + ", mask"},
-      {"text", "csv txt asc", "text matrix (rows = y) with '# dx= dy= units=' header; Bruker Dektak CSV profiles", true, true,
-       false, "steps and unit from the header or options"},
-      {"xyz", "xyz", "x y z points (lattice or scattered, gridded by inverse-distance weighting)", true, false, false, "heights"},
+      {"text", "csv txt asc", "text matrix (rows = y) with '# dx= dy= units=' header; Bruker Dektak CSV profiles", true,
+       true, false, "steps and unit from the header or options"},
+      {"xyz", "xyz", "x y z points (lattice or scattered, gridded by inverse-distance weighting)", true, false, false,
+       "heights"},
       {"gwyddion-text", "txt", "Gwyddion 'Export Text' (English or German header)", true, false, false,
        "channel name, Width/Height (any SI prefix), value unit"},
       {"al3d", "al3d", "Alicona AL3D (InfiniteFocus, MeasureSuite)", true, false, false,
@@ -213,8 +221,8 @@ std::vector<SurfaceFormat> surface_formats() {
        "object name as channel, operator as instrument, date, comment, non-measured points"},
       {"nms", "nms", "NanoFocus µsurf NMS confocal topography", true, false, false, "vendor, software, channel name"},
       {"frt", "frt", "FRT MicroProf (versions 1.00 and 1.01)", true, false, false, "vendor, version, missing points"},
-      {"nanoscope", "spm 001 002 di", "Bruker / Veeco / Digital Instruments NanoScope AFM (v4.3 and later)", true, false, true,
-       "vendor, microscope, software version, date, channel names; non-height channels keep their unit"},
+      {"nanoscope", "spm 001 002 di", "Bruker / Veeco / Digital Instruments NanoScope AFM (v4.3 and later)", true,
+       false, true, "vendor, microscope, software version, date, channel names; non-height channels keep their unit"},
       {"mi", "mi", "Molecular Imaging / Agilent PicoView AFM images", true, false, true,
        "software version, acquisition date, buffer labels as channels, non-height units"},
       {"opd", "opd", "Veeco / Bruker Wyko OPD (Vision; NT, Contour interferometers)", true, false, true,
@@ -222,8 +230,8 @@ std::vector<SurfaceFormat> surface_formats() {
       {"tmd", "tmd", "TrueMap / GelSight TMD v2.0", true, false, false, "vendor, software comment, offsets"},
       {"hfm", "hfm", "HFM line scans ('X;Y;valid' text, Jenoptik / HommelMap exports)", true, false, false,
        "profile in metres, valid flags as missing points"},
-      {"opdx", "opdx", "Bruker OPDx (Vision64: Dektak XT profilometers, ContourX interferometers), maps and line scans", true,
-       false, true, "vendor, instrument name, date and time, height channels (primary first)"},
+      {"opdx", "opdx", "Bruker OPDx (Vision64: Dektak XT profilometers, ContourX interferometers), maps and line scans",
+       true, false, true, "vendor, instrument name, date and time, height channels (primary first)"},
       {"mnt", "mnt", "Digital Surf MountainsMap document", false, false, false, refusal("mnt")},
       {"datx", "datx", "Zygo DATX (HDF5, Mx)", false, false, false, refusal("datx")},
       {"vk4", "vk4 vk6", "Keyence VK-X confocal", false, false, false, refusal("vk4")},
@@ -233,7 +241,8 @@ std::vector<SurfaceFormat> surface_formats() {
 }
 
 std::vector<std::string> surface_extensions() {
-  return {"x3p", "dat", "csv", "txt", "asc", "xyz", "al3d", "plu", "apx", "sur", "nms", "frt", "spm", "001", "di", "mi", "opd", "opdx", "tmd", "hfm"};
+  return {"x3p", "dat", "csv", "txt", "asc", "xyz", "al3d", "plu",  "apx", "sur",
+          "nms", "frt", "spm", "001", "di",  "mi",  "opd",  "opdx", "tmd", "hfm"};
 }
 
 void convert_to_x3p(const std::string& input, const std::string& output, const SurfaceReadOptions& options) {
@@ -252,7 +261,8 @@ void convert_to_x3p(const std::string& input, const std::string& output, const S
   if (!m.metadata.value_unit.empty())
     internal::fail(input, "channel '" + m.metadata.channel + "' holds " + m.metadata.value_unit +
                               ", not heights; X3P stores heights (choose a height channel)");
-  if (metres_per_unit(m.units) == 0) internal::fail(input, "unknown length unit '" + m.units + "': cannot write X3P in metres");
+  if (metres_per_unit(m.units) == 0)
+    internal::fail(input, "unknown length unit '" + m.units + "': cannot write X3P in metres");
   write_x3p(output, m);
 }
 

@@ -272,13 +272,15 @@ void write_x3p(const std::string& path, const HeightMap& map) {
   std::string comment;
   if (!md.format.empty()) comment = "converted by grainshape from " + md.format;
   if (!md.channel.empty()) comment += (comment.empty() ? "" : "; ") + std::string("channel ") + md.channel;
-  if (!md.date.empty() && x3p_date(md.date) != md.date) comment += (comment.empty() ? "" : "; ") + std::string("date ") + md.date;
+  if (!md.date.empty() && x3p_date(md.date) != md.date)
+    comment += (comment.empty() ? "" : "; ") + std::string("date ") + md.date;
   if (!md.comment.empty()) comment += (comment.empty() ? "" : "; ") + md.comment;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\" ?>\n"
     << "<p:ISO5436_2 xmlns:p=\"http://www.opengps.eu/2008/ISO5436_2\" "
        "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-       "xsi:schemaLocation=\"http://www.opengps.eu/2008/ISO5436_2 http://www.opengps.eu/2008/ISO5436_2/ISO5436_2.xsd\">\n"
+       "xsi:schemaLocation=\"http://www.opengps.eu/2008/ISO5436_2 "
+       "http://www.opengps.eu/2008/ISO5436_2/ISO5436_2.xsd\">\n"
     << "  <Record1>\n    <Revision>ISO5436 - 2000</Revision>\n    <FeatureType>SUR</FeatureType>\n    <Axes>\n"
     << "      <CX><AxisType>I</AxisType><DataType>D</DataType><Increment>" << fmt(map.dx * scale)
     << "</Increment><Offset>" << fmt(map.x0 * scale) << "</Offset></CX>\n"
@@ -287,13 +289,15 @@ void write_x3p(const std::string& path, const HeightMap& map) {
     << "      <CZ><AxisType>A</AxisType><DataType>D</DataType></CZ>\n    </Axes>\n  </Record1>\n"
     << "  <Record2>\n    <Date>" << x3p_date(md.date) << "</Date>\n    <Instrument><Manufacturer>"
     << xml_escaped(md.vendor.empty() ? "grainshape" : md.vendor) << "</Manufacturer><Model>"
-    << xml_escaped(md.instrument.empty() ? (md.vendor.empty() ? "grainshape roughness" : "not available") : md.instrument)
+    << xml_escaped(md.instrument.empty() ? (md.vendor.empty() ? "grainshape roughness" : "not available")
+                                         : md.instrument)
     << "</Model><Serial>not available</Serial><Version>" << xml_escaped(md.software.empty() ? "1" : md.software)
     << "</Version></Instrument>\n"
     << "    <CalibrationDate>1970-01-01T00:00:00</CalibrationDate>\n"
     << "    <ProbingSystem><Type>Software</Type><Identification>not available</Identification></ProbingSystem>\n"
     << "    <Comment>" << xml_escaped(comment) << "</Comment>\n  </Record2>\n"
-    << "  <Record3>\n    <MatrixDimension><SizeX>" << nx << "</SizeX><SizeY>" << ny << "</SizeY><SizeZ>1</SizeZ></MatrixDimension>\n"
+    << "  <Record3>\n    <MatrixDimension><SizeX>" << nx << "</SizeX><SizeY>" << ny
+    << "</SizeY><SizeZ>1</SizeZ></MatrixDimension>\n"
     << "    <DataLink>\n      <PointDataLink>bindata/data.bin</PointDataLink>\n"
     << "      <MD5ChecksumPointData>" << internal::md5_hex(data) << "</MD5ChecksumPointData>\n";
   if (map.has_mask())

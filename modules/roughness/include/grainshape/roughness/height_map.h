@@ -21,7 +21,7 @@ struct SurfaceMetadata {
   std::string channel;    ///< name of the channel read (AFM: "Height", "Phase"; "" if the file has one unnamed)
   int channel_index = 0;  ///< its index among `channels`
   std::vector<std::string> channels; ///< names of every channel of the file, in file order
-  std::string comment;    ///< free text of the file (title, description, objective)
+  std::string comment;               ///< free text of the file (title, description, objective)
   /// Unit of z when the channel is not a height (an AFM phase in "deg", an amplitude in "V"): z is then in this
   /// unit and only dx, dy use `units`. Empty for heights (z in `units`).
   std::string value_unit;

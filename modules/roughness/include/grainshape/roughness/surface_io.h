@@ -21,8 +21,8 @@ struct SurfaceReadOptions {
   /// Plain text matrices (csv, txt, asc without a Gwyddion header): the column step, when the file gives none
   /// in a '# dx=' line (a step in the file wins); 0 = the file's. Ignored by formats that store their steps.
   double dx = 0;
-  double dy = 0;      ///< row step for text matrices; 0 = the file's, else dx
-  std::string units;  ///< length unit of dx, dy and z for text matrices; empty = the file's
+  double dy = 0;     ///< row step for text matrices; 0 = the file's, else dx
+  std::string units; ///< length unit of dx, dy and z for text matrices; empty = the file's
 };
 
 /// Reads `path` in the format detect_surface_format finds; see the format's reader for what it reads.
