@@ -102,6 +102,10 @@ def test_convert_height_to_x3p():
     check(b["surfaces"][0]["metadata"]["vendor"] == "Alicona", f"Record2: {b['surfaces'][0]['metadata']}")
     p = run("convert", src, os.path.join(WORK, "al3d.stl"), expect=1)
     one_error_line(p, src)
+    # Zip-based meshes (3MF) are not taken for X3P height data: convert still writes them as meshes.
+    mesh = os.path.join(t.DATA, "readers", "materials_components.3mf")
+    p = run("convert", mesh, os.path.join(WORK, "mesh.stl"), expect=0)
+    check("24 V, 36 F" in p.stderr, f"3MF convert: {p.stderr}")
 
 
 def test_convert_channel_to_x3p():

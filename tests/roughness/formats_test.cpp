@@ -397,3 +397,19 @@ TEST_CASE("a plain text matrix takes a given step; the file's own step wins", "[
   CHECK(s.dx == 0.5);
   CHECK(s.units == "mm");
 }
+
+TEST_CASE("detection: zips that are not X3P, and signatures win over extensions", "[roughness][formats][detect]") {
+  const auto dir = roughness_test::scratch();
+  const std::string z = (dir / "model.3mf").string();
+  {
+    std::ofstream f(z, std::ios::binary);
+    f << "PK\x03\x04" << std::string(26, '\0') << "[Content_Types].xml";
+  }
+  CHECK(detect_surface_format(z) == ""); // a 3MF mesh is not height data
+  // An AL3D file named .txt is still AL3D.
+  const std::string renamed = (dir / "al3d_named.txt").string();
+  std::filesystem::copy_file(local("al3d-1.al3d"), renamed, std::filesystem::copy_options::overwrite_existing);
+  CHECK(detect_surface_format(renamed) == "al3d");
+  CHECK(std::get<HeightMap>(read_surface(renamed)).cols() == 200);
+  CHECK_THROWS_AS(detect_surface_format((dir / "nonexistent.al3d").string()), grainshape::IOError);
+}

@@ -21,6 +21,7 @@
 #include "internal/reader_util.h"
 #include "internal/text_io.h"
 
+#include <filesystem>
 #include <fstream>
 
 namespace grainshape::roughness {
@@ -39,9 +40,17 @@ bool looks_like_profile(const std::string& path) {
   return false;
 }
 
+/// The first 8 KiB of the file: enough for every signature and header key detection looks at (a large mesh
+/// handed to detection is not read whole).
 std::string head_of(const std::string& path) {
-  const std::string all = internal::read_file(path); // also gives "cannot open" for missing files
-  return all.substr(0, 8192);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) internal::fail(path, "is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) (void)internal::read_file(path); // its "cannot open (<reason>)" message
+  std::string head(8192, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
 }
 
 bool starts(const std::string& s, std::string_view magic, std::size_t at = 0) {
@@ -73,10 +82,10 @@ HeightMap with_format(HeightMap m, const char* format) {
 std::string detect_surface_format(const std::string& path) {
   const std::string h = head_of(path);
   if (starts(h, "PK\x03\x04")) {
-    // X3P is a zip archive; so is VK6 (with a "VK6" entry name near the start).
-    if (h.find("main.xml") != std::string::npos || internal::extension(path) == "x3p") return "x3p";
+    // X3P is a zip archive holding main.xml; other zips (3MF meshes, VK6) are not X3P.
     if (internal::extension(path) == "vk6") return "vk4";
-    return "x3p";
+    if (h.find("main.xml") != std::string::npos || internal::extension(path) == "x3p") return "x3p";
+    return "";
   }
   if (h.size() >= 4) {
     const auto* p = reinterpret_cast<const unsigned char*>(h.data());
