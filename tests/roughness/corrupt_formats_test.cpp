@@ -113,3 +113,32 @@ TEST_CASE("an unknown channel names the channels there are", "[roughness][format
   CHECK(std::holds_alternative<HeightMap>(read_surface(p, {"0"})));
   CHECK(std::holds_alternative<HeightMap>(read_surface(p, {"depth"})));
 }
+
+TEST_CASE("file text quoted in a message cannot break its line", "[roughness][formats][corrupt]") {
+  // A corrupt FRT version field holding line feeds (found by fuzz_surface_frt): the message stays one line.
+  std::string bytes = "FRTM_GLIDERV\xff\n\n\xff";
+  bytes += std::string(40, '\xff');
+  const std::string msg = try_read(bytes, "nl.frt");
+  CHECK(msg.find("unsupported FRT version") != std::string::npos);
+  CHECK(msg.find('\n') == std::string::npos);
+}
+
+TEST_CASE("the fuzzer's findings read or fail cleanly", "[roughness][formats][corrupt]") {
+  // tests/data/roughness/fuzz_findings: inputs fuzz_surface_<ext> reported (multi-line messages quoting file
+  // text; an X3P whose zip directory claims gigabytes for main.xml, which was allocated before reading).
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(roughness_test::test_data("fuzz_findings"))) {
+    const std::string p = e.path().string();
+    INFO(p);
+    ++n;
+    try {
+      (void)read_surface(p);
+    } catch (const grainshape::IOError& err) {
+      const std::string msg = err.what();
+      INFO(msg);
+      CHECK(msg.rfind(p + ": ", 0) == 0);
+      CHECK(msg.find('\n') == std::string::npos);
+    }
+  }
+  CHECK(n == 8);
+}

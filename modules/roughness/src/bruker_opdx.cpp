@@ -4,6 +4,7 @@
 #include "internal/reader_util.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -192,7 +193,11 @@ private:
       break;
     }
     default:
-      fail(b_.path(), "unknown OPDx item type 0x" + std::to_string(type) + " at " + path + " (unsupported variant)");
+    {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", type);
+      fail(b_.path(), std::string("unknown OPDx item type ") + hex + " at " + path.substr(0, 120) + " (unsupported variant)");
+    }
     }
     items[path] = std::move(it);
     return true;

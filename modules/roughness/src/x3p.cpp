@@ -35,6 +35,12 @@ std::string read_entry(zip_t* z, const std::string& path, const std::string& nam
   zip_stat_t st;
   zip_stat_init(&st);
   if (zip_stat(z, name.c_str(), 0, &st) != 0) fail(path, "no " + name + " in the archive");
+  // The sizes come from the archive's directory: a corrupt one may claim gigabytes. Deflate expands at most
+  // 1032:1, so a claim beyond that of the compressed size cannot be true; refuse it before allocating.
+  if ((st.valid & ZIP_STAT_SIZE) == 0) fail(path, name + ": the archive does not give its size");
+  if ((st.valid & ZIP_STAT_COMP_SIZE) != 0 && st.size > 1032 * st.comp_size + 65536)
+    fail(path, name + " claims " + std::to_string(st.size) + " bytes from " + std::to_string(st.comp_size) +
+                   " compressed (corrupt archive)");
   zip_file_t* f = zip_fopen(z, name.c_str(), 0);
   if (!f) fail(path, "cannot open " + name + " in the archive: " + zip_strerror(z));
   std::string data(static_cast<std::size_t>(st.size), '\0');

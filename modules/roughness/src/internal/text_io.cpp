@@ -12,7 +12,14 @@
 
 namespace grainshape::roughness::internal {
 
-void fail(const std::string& path, const std::string& problem) { throw IOError(path + ": " + problem); }
+void fail(const std::string& path, const std::string& problem) {
+  // Problems quote header text from the file (units, versions, names): control bytes in it would break the
+  // one-line contract of the messages, and a corrupt header can make such text very long.
+  std::string p = problem.size() > 400 ? problem.substr(0, 400) + "..." : problem;
+  for (char& c : p)
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7F') c = '?';
+  throw IOError(path + ": " + p);
+}
 
 std::string read_file(const std::string& path) {
   std::error_code ec;

@@ -16,7 +16,8 @@ std::string read_file(const std::string& path);
 /// Writes bytes. \throw IOError on failure.
 void write_file(const std::string& path, const std::string& bytes);
 
-/// "<path>: <problem>" as an IOError.
+/// "<path>: <problem>" as an IOError; control bytes in `problem` (quoted file text) become '?', and it is cut
+/// at 400 characters, so the message is one line.
 [[noreturn]] void fail(const std::string& path, const std::string& problem);
 
 /// Splits text into lines (LF or CRLF); a final line without newline is kept.
