@@ -129,6 +129,7 @@ TEST_CASE("the fuzzer's findings read or fail cleanly", "[roughness][formats][co
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(roughness_test::test_data("fuzz_findings"))) {
     const std::string p = e.path().string();
+    if (e.path().extension() == ".md") continue;
     INFO(p);
     ++n;
     try {
