@@ -166,22 +166,26 @@ Surface read_surface(const std::string& path, const SurfaceReadOptions& options)
   if (const char* why = refusal(format)) internal::fail(path, why);
   if (format == "xyz") {
     try {
-      return read_xyz_grid(path);
+      return with_format(read_xyz_grid(path), "x y z lattice");
     } catch (const IOError& e) {
       if (std::string(e.what()).find("not a uniform grid") == std::string::npos) throw;
     }
     try {
-      return grid_points(read_xyz(path));
+      return with_format(grid_points(read_xyz(path)), "x y z points (gridded)");
     } catch (const InvalidInputError& e) {
       internal::fail(path, e.what());
     }
   }
   if (format == "text") {
-    if (looks_like_profile(path)) return read_profile_text(path);
+    if (looks_like_profile(path)) {
+      Profile p = read_profile_text(path);
+      if (p.metadata.format.empty()) p.metadata.format = "text profile";
+      return p;
+    }
     if (options.dx > 0) {
       // A step given by the caller fills in for a file without one; the file's own '# dx=' line wins.
       try {
-        return read_grid_text(path);
+        return with_format(read_grid_text(path), "text matrix");
       } catch (const IOError& e) {
         if (std::string(e.what()).find("no sampling step") == std::string::npos) throw;
       }
@@ -189,9 +193,9 @@ Surface read_surface(const std::string& path, const SurfaceReadOptions& options)
       g.dx = options.dx;
       g.dy = options.dy;
       g.units = options.units;
-      return read_grid_text(path, g);
+      return with_format(read_grid_text(path, g), "text matrix");
     }
-    return read_grid_text(path);
+    return with_format(read_grid_text(path), "text matrix");
   }
   internal::fail(path, "unknown height-data format: no known signature and extension '." + internal::extension(path) +
                            "' (grainshape formats lists the known ones)");

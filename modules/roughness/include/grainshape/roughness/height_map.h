@@ -11,7 +11,8 @@
 namespace grainshape::roughness {
 
 /// What an instrument file says about where the data came from. Every field is empty when the file does
-/// not carry it; readers copy text as written (trimmed), dates as ISO 8601 when the file's date parses.
+/// not carry it; readers copy text as the file writes it (trimmed), dates too (Digital Surf's numeric date
+/// fields become ISO 8601).
 struct SurfaceMetadata {
   std::string format;     ///< file format read, e.g. "Alicona AL3D" (set by every reader)
   std::string vendor;     ///< instrument maker, e.g. "Bruker", "Sensofar"
