@@ -23,7 +23,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 using namespace grainshape::roughness;
 using Catch::Matchers::WithinAbs;
@@ -412,4 +414,89 @@ TEST_CASE("detection: zips that are not X3P, and signatures win over extensions"
   CHECK(detect_surface_format(renamed) == "al3d");
   CHECK(std::get<HeightMap>(read_surface(renamed)).cols() == 200);
   CHECK_THROWS_AS(detect_surface_format((dir / "nonexistent.al3d").string()), grainshape::IOError);
+}
+
+namespace {
+
+/// A minimal OPDx writer for the map test: items as the reader's header describes them.
+struct OpdxWriter {
+  std::string b = std::string("VCA DATA\x01\x00\x00\x55", 12);
+  static std::string name(const std::string& n) {
+    std::string s(4, '\0');
+    const auto len = static_cast<std::uint32_t>(n.size());
+    std::memcpy(s.data(), &len, 4);
+    return s + n;
+  }
+  static std::string varlen(std::size_t n) {
+    std::string s(5, '\0');
+    s[0] = 4;
+    const auto len = static_cast<std::uint32_t>(n);
+    std::memcpy(s.data() + 1, &len, 4);
+    return s;
+  }
+  template <class T> static std::string raw(T v) {
+    std::string s(sizeof(T), '\0');
+    std::memcpy(s.data(), &v, sizeof(T));
+    return s;
+  }
+  static std::string container(const std::string& n, const std::string& children) {
+    return name(n) + '\x7D' + varlen(children.size()) + children;
+  }
+  static std::string u32(const std::string& n, std::uint32_t v) { return name(n) + '\x07' + raw(v); }
+  static std::string text(const std::string& n, const std::string& v) { return name(n) + '\x12' + varlen(v.size()) + v; }
+  static std::string list(const std::string& n, const std::vector<std::string>& v) {
+    std::string items;
+    for (const auto& s : v) items += name(s);
+    return name(n) + '\x42' + name("StringList") + varlen(items.size()) + items;
+  }
+  static std::string quantity(const std::string& n, double v, const std::string& unit) {
+    const std::string body = raw(v) + name("Length") + name(unit);
+    return name(n) + '\x13' + varlen(body.size()) + body;
+  }
+  static std::string matrix(const std::string& n, std::uint32_t xres, std::uint32_t yres, const std::vector<float>& z) {
+    std::string body = raw(yres) + raw(xres);
+    for (float f : z) body += raw(f);
+    return name(n) + '\x00' + name("Matrix<float>") + raw(std::uint32_t{1}) + name("data") + varlen(body.size()) + body;
+  }
+};
+
+} // namespace
+
+TEST_CASE("Bruker OPDx maps: sizes, extents, data scale and NaN points (synthetic file)", "[roughness][formats][opdx]") {
+  using W = OpdxWriter;
+  W w;
+  const std::vector<float> z = {1, 2, 3, 4, std::numeric_limits<float>::quiet_NaN(), 6};
+  w.b += W::container("MetaData", W::list("2D_Channels", {"Intensity", "Height"}) + W::text("PrimaryData2D", "Height") +
+                                      W::text("Date", "12/5/2018") + W::text("Time", "12:53:14 PM"));
+  w.b += W::container("2D_Data",
+                      W::container("Height", W::u32("Dimension1Points", 2) + W::u32("Dimension2Points", 3) +
+                                                 W::quantity("Dimension1Extent", 5.0, "\xC2\xB5m") +
+                                                 W::quantity("Dimension2Extent", 20.0, "\xC2\xB5m") +
+                                                 W::quantity("DataScale", 2.0, "nm") + W::matrix("Matrix", 3, 2, z)));
+  w.b += W::name("") + '\x7F';
+  const std::string p = (roughness_test::scratch() / "map.opdx").string();
+  {
+    std::ofstream f(p, std::ios::binary);
+    f << w.b;
+  }
+  CHECK(bruker_opdx_channels(p) == std::vector<std::string>{"Height"}); // Intensity has no data here
+  const HeightMap m = std::get<HeightMap>(read_surface(p));
+  REQUIRE(m.rows() == 2);
+  REQUIRE(m.cols() == 3);
+  CHECK_THAT(m.dx, WithinRel(10e-6, 1e-12)); // extent spans first to last point: 20 µm / 2
+  CHECK_THAT(m.dy, WithinRel(5e-6, 1e-12));
+  CHECK_THAT(m.z(0, 2), WithinRel(6e-9, 1e-12)); // 3 · 2 nm
+  REQUIRE(m.has_mask());
+  CHECK_FALSE(m.valid(1, 1));
+  CHECK(m.metadata.date == "12/5/2018 12:53:14 PM");
+  // A matrix whose size disagrees with the channel's point counts is refused.
+  std::string bad = w.b;
+  const std::size_t at = bad.find("Dimension2Points") + std::string("Dimension2Points").size() + 1;
+  bad[at] = 4;
+  const std::string q = (roughness_test::scratch() / "bad_map.opdx").string();
+  {
+    std::ofstream f(q, std::ios::binary);
+    f << bad;
+  }
+  CHECK_THROWS_AS(read_surface(q), grainshape::IOError);
 }
