@@ -22,8 +22,8 @@
 #include "grainshape/roughness/wyko_opd.h"
 
 #include <cmath>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -434,7 +434,8 @@ struct OpdxWriter {
     std::memcpy(s.data() + 1, &len, 4);
     return s;
   }
-  template <class T> static std::string raw(T v) {
+  template <class T>
+  static std::string raw(T v) {
     std::string s(sizeof(T), '\0');
     std::memcpy(s.data(), &v, sizeof(T));
     return s;
@@ -443,7 +444,9 @@ struct OpdxWriter {
     return name(n) + '\x7D' + varlen(children.size()) + children;
   }
   static std::string u32(const std::string& n, std::uint32_t v) { return name(n) + '\x07' + raw(v); }
-  static std::string text(const std::string& n, const std::string& v) { return name(n) + '\x12' + varlen(v.size()) + v; }
+  static std::string text(const std::string& n, const std::string& v) {
+    return name(n) + '\x12' + varlen(v.size()) + v;
+  }
   static std::string list(const std::string& n, const std::vector<std::string>& v) {
     std::string items;
     for (const auto& s : v) items += name(s);
@@ -462,7 +465,8 @@ struct OpdxWriter {
 
 } // namespace
 
-TEST_CASE("Bruker OPDx maps: sizes, extents, data scale and NaN points (synthetic file)", "[roughness][formats][opdx]") {
+TEST_CASE("Bruker OPDx maps: sizes, extents, data scale and NaN points (synthetic file)",
+          "[roughness][formats][opdx]") {
   using W = OpdxWriter;
   W w;
   const std::vector<float> z = {1, 2, 3, 4, std::numeric_limits<float>::quiet_NaN(), 6};
@@ -499,4 +503,169 @@ TEST_CASE("Bruker OPDx maps: sizes, extents, data scale and NaN points (syntheti
     f << bad;
   }
   CHECK_THROWS_AS(read_surface(q), grainshape::IOError);
+}
+
+namespace {
+
+template <class T>
+void put(std::string& b, std::size_t at, T v) {
+  std::memcpy(b.data() + at, &v, sizeof(T));
+}
+
+/// A one-object SUR file (header layout of digital_surf_sur.h), int32 counts row by row.
+std::string make_sur(const std::vector<std::int32_t>& counts, int nx, int ny, int inversion, int special,
+                     std::int32_t zmin) {
+  std::string b(512, '\0');
+  std::memcpy(b.data(), "DIGITAL SURF", 12);
+  put<std::uint16_t>(b, 14, 1);
+  put<std::uint16_t>(b, 86, static_cast<std::uint16_t>(special));
+  put<std::uint16_t>(b, 98, 32);
+  put<std::int32_t>(b, 100, zmin);
+  put<std::int32_t>(b, 108, nx);
+  put<std::int32_t>(b, 112, ny);
+  put<std::uint32_t>(b, 116, static_cast<std::uint32_t>(nx * ny));
+  put<float>(b, 120, 0.5f);
+  put<float>(b, 124, 0.25f);
+  put<float>(b, 128, 1e-3f);
+  for (std::size_t at : {180, 196, 212}) std::memcpy(b.data() + at, "\xE6m", 2); // MS-DOS µm
+  put<std::uint16_t>(b, 290, static_cast<std::uint16_t>(inversion));
+  for (std::int32_t c : counts) b.append(reinterpret_cast<const char*>(&c), 4);
+  return b;
+}
+
+std::string write_scratch(const std::string& name, const std::string& bytes) {
+  const std::string p = (roughness_test::scratch() / name).string();
+  std::ofstream f(p, std::ios::binary);
+  f << bytes;
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("Digital Surf SUR: inversion, units and special points (synthetic files)", "[roughness][formats][sur]") {
+  // 4 x 3 counts 10·k + 5, as SurfaceTopography's test_sur_inversion builds them.
+  std::vector<std::int32_t> c;
+  for (int k = 0; k < 12; ++k) c.push_back(10 * k + 5);
+  for (int inv : {0, 1, 2, 3}) {
+    INFO("inversion " << inv);
+    const HeightMap m = read_digital_surf_sur(write_scratch("inv.sur", make_sur(c, 4, 3, inv, 0, 5)));
+    REQUIRE(m.cols() == 4);
+    REQUIRE(m.rows() == 3);
+    CHECK_THAT(m.dx, WithinRel(0.5e-6, 1e-7)); // 0.5 µm, the unit written with code page 437's µ
+    CHECK_THAT(m.dy, WithinRel(0.25e-6, 1e-7));
+    const double sign = inv == 0 ? 1 : -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const int si = inv == 3 ? 2 - i : i, sj = inv == 2 ? 3 - j : j;
+        CHECK_THAT(m.z(i, j), WithinRel(sign * (10 * (si * 4 + sj) + 5) * double(1e-3f) * 1e-6, 1e-12));
+      }
+  }
+  // Special points: counts below zmin are non-measured; without the flag every point counts.
+  const std::vector<std::int32_t> d = {10, 8, 12, 13, 14, 15};
+  const HeightMap s = read_digital_surf_sur(write_scratch("sp.sur", make_sur(d, 3, 2, 0, 1, 10)));
+  REQUIRE(s.has_mask());
+  CHECK(s.valid.count() == 5);
+  CHECK_FALSE(s.valid(0, 1));
+  CHECK(std::isnan(s.z(0, 1)));
+  CHECK_FALSE(read_digital_surf_sur(write_scratch("nosp.sur", make_sur(d, 3, 2, 0, 0, 10))).has_mask());
+}
+
+TEST_CASE("Wyko OPD: 16-bit and byte arrays, Mult, x-major order, 32766 missing (synthetic file)",
+          "[roughness][formats][opd]") {
+  // Blocks as SurfaceTopography's test_opd_synthetic writes them.
+  struct Block {
+    std::string name;
+    std::int16_t type;
+    std::string payload;
+  };
+  const auto f32 = [](float v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const auto i16 = [](std::int16_t v) { return std::string(reinterpret_cast<const char*>(&v), 2); };
+  const auto array = [&](int nx, int ny, int el, const std::string& data) {
+    return i16(std::int16_t(nx)) + i16(std::int16_t(ny)) + i16(std::int16_t(el)) + data;
+  };
+  // heights (nx = 2, ny = 3), x-major: column x = 0 is {1, 2, 3}, x = 1 is {-4, 32766, 6}.
+  std::string h;
+  for (std::int16_t v : {1, 2, 3, -4, 32766, 6}) h += i16(v);
+  const std::string bytes_arr = std::string("\x00\xC8\xFF\x01\x02\x03", 6);
+  const std::vector<Block> blocks = {{"Wavelength", 7, f32(600)},           {"Mult", 6, i16(4)},
+                                     {"Pixel_size", 7, f32(0.002f)},        {"Title", 5, "My title"},
+                                     {"SAMPLE_DATA", 3, array(2, 3, 2, h)}, {"Image", 3, array(2, 3, 1, bytes_arr)},
+                                     {"OPD", 3, array(2, 3, 1, bytes_arr)}, {"Date", 5, "1/2/2003"}};
+  std::string dir, payloads;
+  const auto entry = [](const std::string& n, std::int16_t t, std::int32_t len, std::uint16_t attr) {
+    std::string e(24, '\0');
+    std::memcpy(e.data(), n.data(), std::min<std::size_t>(n.size(), 16));
+    std::memcpy(e.data() + 16, &t, 2);
+    std::memcpy(e.data() + 18, &len, 4);
+    std::memcpy(e.data() + 22, &attr, 2);
+    return e;
+  };
+  dir = entry("Directory", 1, std::int32_t(24 * (blocks.size() + 1)), 0xFFFF);
+  for (const Block& b : blocks) {
+    dir += entry(b.name, b.type, std::int32_t(b.payload.size()), 0);
+    payloads += b.payload;
+  }
+  const std::string p = write_scratch("syn.opd", std::string("\x01\x00", 2) + dir + payloads);
+  CHECK(wyko_opd_channels(p) == std::vector<std::string>{"SAMPLE_DATA", "OPD"});
+  const HeightMap m = read_wyko_opd(p);
+  REQUIRE(m.cols() == 2);
+  REQUIRE(m.rows() == 3);
+  const double scale = 600.0 / 4 * 1e-9;
+  CHECK_THAT(m.dx, WithinRel(2e-6, 1e-6));
+  CHECK(m.metadata.comment == "My title");
+  REQUIRE(m.has_mask());
+  CHECK(m.valid.count() == 5);
+  // y is flipped: row 0 holds the last y stored.
+  CHECK_THAT(m.z(2, 0), WithinRel(1 * scale, 1e-12));
+  CHECK_THAT(m.z(0, 0), WithinRel(3 * scale, 1e-12));
+  CHECK_THAT(m.z(2, 1), WithinRel(-4 * scale, 1e-12));
+  CHECK_FALSE(m.valid(1, 1));
+  const HeightMap o = read_wyko_opd(p, "OPD");
+  CHECK_THAT(o.z(1, 0), WithinRel(200 * scale, 1e-12));
+  CHECK_THAT(o.z(0, 0), WithinRel(255 * scale, 1e-12));
+}
+
+TEST_CASE("Sensofar PLU and Alicona AL3D missing points (synthetic files)", "[roughness][formats][plu][al3d]") {
+  // PLU: 500-byte header (type 3 = topography at 428, one layer at 489, µm per pixel at 404/408), rows, columns,
+  // float32 µm; 1000001 is a missing point.
+  std::string plu(500, '\0');
+  std::memcpy(plu.data(), "Mon Jan  1 00:00:00 2024", 24);
+  put<float>(plu, 404, 2.0f);
+  put<float>(plu, 408, 3.0f);
+  put<std::uint32_t>(plu, 428, 3);
+  plu[489] = 1;
+  for (std::uint32_t n : {2u, 3u}) plu.append(reinterpret_cast<const char*>(&n), 4); // rows, columns
+  for (float v : {1.0f, 2.0f, 1000001.0f, 4.0f, 5.0f, 6.0f}) plu.append(reinterpret_cast<const char*>(&v), 4);
+  const HeightMap p = read_sensofar_plu(write_scratch("syn.plu", plu));
+  REQUIRE(p.rows() == 2);
+  REQUIRE(p.cols() == 3);
+  CHECK_THAT(p.dx, WithinRel(2e-6, 1e-12));
+  CHECK_THAT(p.dy, WithinRel(3e-6, 1e-12));
+  REQUIRE(p.has_mask());
+  CHECK_FALSE(p.valid(0, 2));
+  CHECK_THAT(p.z(1, 0), WithinRel(4e-6, 1e-12));
+  put<std::uint32_t>(plu, 428, 1); // a profile measurement: unsupported variant
+  CHECK_THROWS_WITH(read_sensofar_plu(write_scratch("prof.plu", plu)),
+                    Catch::Contains("measurement type 1 is not supported"));
+
+  // AL3D: magic, Version, TagCount, the tags, then the float32 depth image at DepthImageOffset.
+  const auto tag = [](const std::string& k, const std::string& v) {
+    std::string t(52, '\0');
+    std::memcpy(t.data(), k.data(), k.size());
+    std::memcpy(t.data() + 20, v.data(), v.size());
+    t[50] = '\r';
+    t[51] = '\n';
+    return t;
+  };
+  std::string a = std::string("AliconaImaging\0\r\n", 17) + tag("Version", "1") + tag("TagCount", "6");
+  const std::size_t offset = 17 + 8 * 52;
+  a += tag("Cols", "2") + tag("Rows", "2") + tag("PixelSizeXMeter", "1e-06") + tag("PixelSizeYMeter", "2e-06") +
+       tag("DepthImageOffset", std::to_string(offset)) + tag("InvalidPixelValue", "3.000000028082e+15");
+  for (float v : {1e-6f, 3.000000028082e+15f, 2e-6f, 3e-6f}) a.append(reinterpret_cast<const char*>(&v), 4);
+  const HeightMap m = read_al3d(write_scratch("syn.al3d", a));
+  REQUIRE(m.has_mask());
+  CHECK(m.valid.count() == 3);
+  CHECK_FALSE(m.valid(0, 1));
+  CHECK_THAT(m.dy, WithinRel(2e-6, 1e-12));
+  CHECK_THROWS_WITH(read_al3d(write_scratch("cut.al3d", a.substr(0, a.size() - 2))), Catch::Contains("truncated"));
 }

@@ -15,7 +15,9 @@ namespace {
 constexpr std::size_t header_size = 512;
 
 double unit_factor(const std::string& path, const std::string& unit, const char* axis) {
-  const double f = metres_per_unit(internal::latin1_to_utf8(unit));
+  // Raw bytes first: MS-DOS files write µ as code page 437's 0xE6 (Latin-1 'æ'), which metres_per_unit knows.
+  double f = metres_per_unit(unit);
+  if (f == 0) f = metres_per_unit(internal::latin1_to_utf8(unit));
   if (f == 0) fail(path, std::string("unknown ") + axis + " unit '" + internal::latin1_to_utf8(unit) + "'");
   return f;
 }
