@@ -76,6 +76,7 @@ add_library(fuzz_surface_readers STATIC
   ${ROOT}/modules/roughness/src/molecular_imaging_mi.cpp
   ${ROOT}/modules/roughness/src/wyko_opd.cpp
   ${ROOT}/modules/roughness/src/bruker_opdx.cpp
+  ${ROOT}/modules/roughness/src/gwyddion_gwy.cpp
   ${ROOT}/modules/roughness/src/hfm.cpp
   ${ROOT}/modules/roughness/src/surface_io.cpp
   ${ROOT}/modules/roughness/src/internal/text_io.cpp
@@ -87,7 +88,7 @@ target_include_directories(fuzz_surface_readers SYSTEM PRIVATE ${ZIP_INCLUDE_DIR
 target_compile_options(fuzz_surface_readers PUBLIC ${SANITIZE} -g -O1)
 target_compile_options(fuzz_surface_readers PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(fuzz_surface_readers PUBLIC Eigen3::Eigen ${ZIP_LIBRARY} ${PUGIXML_LIBRARY})
-foreach(ext al3d plu sur nms frt di mi opd opdx tmd hfm txt x3p dat)
+foreach(ext al3d plu sur nms frt di mi opd opdx gwy tmd hfm txt x3p dat)
   add_executable(fuzz_surface_${ext} fuzz_surface.cpp)
   target_compile_definitions(fuzz_surface_${ext} PRIVATE FUZZ_SURFACE_EXT="${ext}")
   target_link_libraries(fuzz_surface_${ext} PRIVATE fuzz_surface_readers)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one harness (gltf, 3mf, ply, obj, xyz; height data: surface_<ext> for ext in al3d plu sur nms frt di
-# mi opd opdx tmd hfm txt x3p dat) for SECONDS (default 300) at lowest priority, seeded with the matching files
+# mi opd opdx gwy tmd hfm txt x3p dat) for SECONDS (default 300) at lowest priority, seeded with the matching files
 # of tests/data/readers, tests/data/bad, examples/grains, tests/data/roughness(/formats) and
 # ../shared/data/roughness(/formats) (copied into build-fuzz/corpus/<format>, which keeps growing across runs).
 # Findings land in build-fuzz/artifacts/<format>/.

@@ -41,9 +41,12 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #ifdef GRAINSHAPE_HAVE_GWYDDION
+#include <libgwyddion/gwycontainer.h>
+#include <libgwyddion/gwyserializable.h>
 #include <libprocess/gwyprocess.h>
 #endif
 
@@ -134,6 +137,52 @@ void gwyddion_filter_row(const char* surface, const HeightMap& m, double lc_pixe
       "gwy_data_field_filter_gaussian; interior beyond lambda_c from the borders", 0.0, 1e-5);
 }
 
+/// Our .gwy reader on a file Gwyddion's own library serialises (a GwyContainer with two GwyDataFields, titles,
+/// SI units, an x offset), as Gwyddion's file module writes it after the "GWYP" magic: sizes, offsets and every
+/// height must come back exactly, and the non-length channel keep its unit.
+void gwyddion_gwy_rows(const HeightMap& m, const std::filesystem::path& scratch) {
+  const int nx = int(m.cols()), ny = int(m.rows());
+  GwyDataField* f = gwy_data_field_new(nx, ny, nx * m.dx, ny * m.dy, FALSE);
+  double* d = gwy_data_field_get_data(f);
+  for (Eigen::Index k = 0; k < m.z.size(); ++k) d[k] = m.z.data()[k];
+  gwy_data_field_set_xoffset(f, 3 * m.dx);
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_xy(f), "m");
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_z(f), "m");
+  GwyDataField* phase = gwy_data_field_new_alike(f, TRUE);
+  gwy_data_field_fill(phase, 42.0);
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_z(phase), "deg");
+  GwyContainer* c = gwy_container_new();
+  gwy_container_set_object_by_name(c, "/0/data", f);
+  gwy_container_set_const_string_by_name(c, "/0/data/title", reinterpret_cast<const guchar*>("Height"));
+  gwy_container_set_object_by_name(c, "/1/data", phase);
+  gwy_container_set_const_string_by_name(c, "/1/data/title", reinterpret_cast<const guchar*>("Phase"));
+  GByteArray* bytes = gwy_serializable_serialize(G_OBJECT(c), nullptr);
+  const std::string path = (scratch / "roughness_agreement_gwyddion.gwy").string();
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  if (!fp) throw std::runtime_error("cannot write " + path);
+  std::fwrite("GWYP", 1, 4, fp);
+  std::fwrite(bytes->data, 1, bytes->len, fp);
+  std::fclose(fp);
+  g_byte_array_free(bytes, TRUE);
+  const HeightMap r = std::get<HeightMap>(read_surface(path));
+  const HeightMap p = std::get<HeightMap>(read_surface(path, {"Phase"}));
+  double worst = 0;
+  for (Eigen::Index k = 0; k < m.z.size(); ++k) worst = std::max(worst, std::abs(r.z.data()[k] - m.z.data()[k]));
+  const char* g = "Gwyddion 2.62 (live)";
+  const char* proc = "GwyContainer serialised by libgwyddion, read by read_gwyddion_gwy";
+  const char* s = "random 300x300 as .gwy";
+  row(s, g, "columns", double(r.cols()), "exact", proc, double(nx), 0);
+  row(s, g, "rows", double(r.rows()), "exact", proc, double(ny), 0);
+  row(s, g, "dx", r.dx, "exact", proc, gwy_data_field_get_dx(f));
+  row(s, g, "dy", r.dy, "exact", proc, gwy_data_field_get_dy(f));
+  row(s, g, "x offset", r.x0, "exact", proc, gwy_data_field_get_xoffset(f));
+  row(s, g, "max |z read - z written|", worst, "exact", proc, 0.0, 0);
+  row(s, g, "phase channel value (deg)", p.z(7, 11), "exact", "value unit kept: deg", 42.0, 0);
+  g_object_unref(c);
+  g_object_unref(phase);
+  g_object_unref(f);
+}
+
 /// Synthetic square maps: a 2-D sinusoid and a seeded random surface with a Gaussian correlation.
 void gwyddion_synthetic_rows() {
   using std::numbers::pi;
@@ -153,6 +202,7 @@ void gwyddion_synthetic_rows() {
   }
   r = gaussian_lowpass(r, 4.0); // correlation length ~λc/2
   gwyddion_rows("random 300x300 (low-passed white noise)", r);
+  gwyddion_gwy_rows(r, std::filesystem::temp_directory_path());
   gwyddion_filter_row("random 300x300 (low-passed white noise)", r, 20);
   gwyddion_filter_row("A sin(kx) sin(ky) 256x256", s, 40);
 }

@@ -29,6 +29,7 @@ grainshape_add_module(NAME roughness
     src/wyko_opd.cpp
     src/hfm.cpp
     src/bruker_opdx.cpp
+    src/gwyddion_gwy.cpp
     src/surface_io.cpp
     src/form_removal.cpp
     src/gaussian_filter.cpp

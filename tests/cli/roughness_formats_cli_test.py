@@ -72,9 +72,9 @@ def test_roughness_channels():
 def test_roughness_formats_listed():
     p = run("formats", expect=0)
     rows = {line.split()[0]: line for line in p.stdout.splitlines() if line.split()}
-    for name in ("al3d", "plu", "sur", "nms", "frt", "nanoscope", "mi", "opd", "opdx", "tmd", "hfm", "gwyddion-text"):
+    for name in ("al3d", "plu", "sur", "nms", "frt", "nanoscope", "mi", "opd", "opdx", "gwy", "tmd", "hfm", "gwyddion-text"):
         check(name in rows and " yes " in rows[name], f"{name} not listed as read:\n{p.stdout}")
-    for name in ("mnt", "datx", "vk4", "lext", "gwy"):
+    for name in ("mnt", "datx", "vk4", "lext"):
         check(name in rows and "not read:" in rows[name], f"{name} not listed as refused:\n{p.stdout}")
 
 

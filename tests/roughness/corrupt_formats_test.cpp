@@ -24,7 +24,7 @@ struct Sample {
 
 std::vector<Sample> samples() {
   std::vector<Sample> s;
-  for (const char* n : {"al3d-1.al3d", "tmd-1.tmd", "opdx-3.opdx"})
+  for (const char* n : {"al3d-1.al3d", "tmd-1.tmd", "opdx-3.opdx", "gwyddion-2.62-small.gwy"})
     s.push_back({roughness_test::test_data(std::string("formats/") + n), false});
   s.push_back({roughness_test::test_data("formats/nms-1.nms"), false, 3468 + 2 * 512 * 512});
   for (const char* n : {"hfm-1.hfm", "gwyddion-export-english.txt", "gwyddion-export-german.txt"})

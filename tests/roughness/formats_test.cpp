@@ -10,6 +10,7 @@
 #include "grainshape/roughness/digital_surf_sur.h"
 #include "grainshape/roughness/form_removal.h"
 #include "grainshape/roughness/frt.h"
+#include "grainshape/roughness/gwyddion_gwy.h"
 #include "grainshape/roughness/gwyddion_text.h"
 #include "grainshape/roughness/hfm.h"
 #include "grainshape/roughness/molecular_imaging_mi.h"
@@ -376,7 +377,7 @@ TEST_CASE("opdx-3.opdx: a Dektak line scan in Bruker OPDx", "[roughness][formats
   CHECK(r.metadata.date == "2/11/2021 11:39:13 PM");
 }
 
-TEST_CASE("a plain text matrix takes a given step; the file's own step wins", "[roughness][formats][text]") {
+TEST_CASE("a plain text matrix takes a given step, and the file's own step wins", "[roughness][formats][text]") {
   const std::string bare = (roughness_test::scratch() / "bare.txt").string();
   {
     std::ofstream f(bare);
@@ -668,4 +669,85 @@ TEST_CASE("Sensofar PLU and Alicona AL3D missing points (synthetic files)", "[ro
   CHECK_FALSE(m.valid(0, 1));
   CHECK_THAT(m.dy, WithinRel(2e-6, 1e-12));
   CHECK_THROWS_WITH(read_al3d(write_scratch("cut.al3d", a.substr(0, a.size() - 2))), Catch::Contains("truncated"));
+}
+
+namespace {
+
+/// A GWY serialiser for the tests (gwyddion_gwy.h's layout): objects, named components, typed values.
+struct Gwy {
+  static std::string cstr(const std::string& s) { return s + '\0'; }
+  template <class T>
+  static std::string raw(T v) {
+    return std::string(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  static std::string object(const std::string& type, const std::string& components) {
+    return cstr(type) + raw(static_cast<std::uint32_t>(components.size())) + components;
+  }
+  static std::string i(const std::string& n, std::int32_t v) { return cstr(n) + 'i' + raw(v); }
+  static std::string d(const std::string& n, double v) { return cstr(n) + 'd' + raw(v); }
+  static std::string s(const std::string& n, const std::string& v) { return cstr(n) + 's' + cstr(v); }
+  static std::string o(const std::string& n, const std::string& obj) { return cstr(n) + 'o' + obj; }
+  static std::string darr(const std::string& n, const std::vector<double>& v) {
+    std::string out = cstr(n) + 'D' + raw(static_cast<std::uint32_t>(v.size()));
+    for (double x : v) out += raw(x);
+    return out;
+  }
+  static std::string unit(const std::string& u) { return object("GwySIUnit", s("unitstr", u)); }
+  static std::string field(int xres, int yres, double xreal, double yreal, const std::string& uz,
+                           const std::vector<double>& z) {
+    return object("GwyDataField", i("xres", xres) + i("yres", yres) + d("xreal", xreal) + d("yreal", yreal) +
+                                      d("xoff", 1e-6) + o("si_unit_xy", unit("m")) + o("si_unit_z", unit(uz)) +
+                                      darr("data", z));
+  }
+};
+
+} // namespace
+
+TEST_CASE("Gwyddion GWY: channels, sizes, units and errors (synthetic file)", "[roughness][formats][gwy]") {
+  const std::vector<double> h = {1e-9, 2e-9, 3e-9, 4e-9, 5e-9, 6e-9};
+  const std::vector<double> ph = {10, 20, 30, 40, 50, 60};
+  const std::string body = Gwy::o("/0/data", Gwy::field(3, 2, 3e-6, 4e-6, "m", h)) + Gwy::s("/0/data/title", "Height") +
+                           Gwy::o("/1/data", Gwy::field(3, 2, 3e-6, 4e-6, "deg", ph)) +
+                           Gwy::s("/1/data/title", "Phase") + Gwy::i("/0/base/palette-unused", 1);
+  const std::string file = "GWYP" + Gwy::object("GwyContainer", body);
+  const std::string p = write_scratch("syn.gwy", file);
+  CHECK(detect_surface_format(p) == "gwy");
+  CHECK(gwyddion_gwy_channels(p) == std::vector<std::string>{"Height", "Phase"});
+  const HeightMap m = std::get<HeightMap>(read_surface(p));
+  REQUIRE(m.cols() == 3);
+  REQUIRE(m.rows() == 2);
+  CHECK_THAT(m.dx, WithinRel(1e-6, 1e-12));
+  CHECK_THAT(m.dy, WithinRel(2e-6, 1e-12));
+  CHECK(m.x0 == 1e-6);
+  CHECK(m.z(1, 2) == 6e-9);
+  CHECK(m.metadata.channel == "Height");
+  const HeightMap phase = std::get<HeightMap>(read_surface(p, {"phase"}));
+  CHECK(phase.metadata.value_unit == "deg");
+  CHECK(phase.z(0, 1) == 20);
+  // Errors: Gwyddion 1 files, a data count that is not xres x yres, an object running past the file.
+  CHECK_THROWS_WITH(read_surface(write_scratch("old.gwy", "GWYO" + file.substr(4))), Catch::Contains("Gwyddion 1"));
+  const std::string short_data =
+      "GWYP" + Gwy::object("GwyContainer", Gwy::o("/0/data", Gwy::field(4, 2, 1, 1, "m", h)));
+  CHECK_THROWS_WITH(read_surface(write_scratch("count.gwy", short_data)), Catch::Contains("xres x yres = 8"));
+  CHECK_THROWS_WITH(read_surface(write_scratch("cut.gwy", file.substr(0, file.size() / 2))),
+                    Catch::Contains("truncated"));
+}
+
+TEST_CASE("gwyddion-2.62-small.gwy: a file Gwyddion's own library wrote", "[roughness][formats][gwy]") {
+  // tests/data/roughness/formats/make_gwyddion_gwy.cpp: 16 x 12, 16 x 24 µm, x offset 2 µm,
+  // z = 1e-8 sin(0.5 j) cos(0.3 i) + 1e-9 i m; channel 1 "Phase" = 0.25 k deg.
+  const std::string p = local("gwyddion-2.62-small.gwy");
+  CHECK(gwyddion_gwy_channels(p) == std::vector<std::string>{"Topography", "Phase"});
+  const HeightMap m = read_gwyddion_gwy(p);
+  REQUIRE(m.cols() == 16);
+  REQUIRE(m.rows() == 12);
+  CHECK_THAT(m.dx, WithinRel(1e-6, 1e-15));
+  CHECK_THAT(m.dy, WithinRel(2e-6, 1e-15));
+  CHECK(m.x0 == 2e-6);
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 16; ++j)
+      CHECK_THAT(m.z(i, j), WithinAbs(1e-8 * std::sin(0.5 * j) * std::cos(0.3 * i) + 1e-9 * i, 1e-22));
+  const HeightMap ph = read_gwyddion_gwy(p, "1");
+  CHECK(ph.metadata.value_unit == "deg");
+  CHECK(ph.z(11, 15) == 0.25 * 191);
 }

@@ -5,6 +5,7 @@
 #include "grainshape/roughness/digital_surf_sur.h"
 #include "grainshape/roughness/frt.h"
 #include "grainshape/roughness/grid_text.h"
+#include "grainshape/roughness/gwyddion_gwy.h"
 #include "grainshape/roughness/gwyddion_text.h"
 #include "grainshape/roughness/hfm.h"
 #include "grainshape/roughness/metropro.h"
@@ -68,7 +69,6 @@ const char* refusal(const std::string& format) {
     return "Keyence VK4/VK6 files are not read (undocumented layout); export as CSV or X3P from the VK analyser";
   if (format == "lext")
     return "Olympus LEXT files (TIFF with private tags) are not read; export as CSV from the LEXT software";
-  if (format == "gwy") return "Gwyddion .gwy files are not read; use Gwyddion's File > Export Text (read here) or X3P";
   return nullptr;
 }
 
@@ -104,7 +104,7 @@ std::string detect_surface_format(const std::string& path) {
   if (starts(h, "\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1")) return "mnt";
   if (starts(h, "\x89HDF\r\n\x1A\n")) return "datx";
   if (starts(h, "VK4_")) return "vk4";
-  if (starts(h, "GWYP")) return "gwy";
+  if (starts(h, "GWYP") || starts(h, "GWYO")) return "gwy";
   if (is_hfm(h)) return "hfm";
   if (is_gwyddion_text(h)) return "gwyddion-text";
   const std::string ext = internal::extension(path);
@@ -123,6 +123,7 @@ std::string detect_surface_format(const std::string& path) {
   if (ext == "spm" || ext == "di") return "nanoscope";
   if (ext == "hfm") return "hfm";
   if (ext == "opdx") return "opdx";
+  if (ext == "gwy") return "gwy";
   if (ext == "xyz") return "xyz";
   if (ext == "csv" || ext == "txt" || ext == "asc") return "text";
   return "";
@@ -131,7 +132,7 @@ std::string detect_surface_format(const std::string& path) {
 Surface read_surface(const std::string& path, const SurfaceReadOptions& options) {
   const std::string format = detect_surface_format(path);
   const std::string& ch = options.channel;
-  const bool multi = format == "nanoscope" || format == "mi" || format == "opd" || format == "opdx";
+  const bool multi = format == "nanoscope" || format == "mi" || format == "opd" || format == "opdx" || format == "gwy";
   if (!ch.empty() && !multi && !format.empty() && !refusal(format)) {
     // Single-channel formats: index 0 or their one name is accepted, anything else says what there is.
     (void)internal::select_channel(path, surface_channels(path), ch);
@@ -159,6 +160,7 @@ Surface read_surface(const std::string& path, const SurfaceReadOptions& options)
     if (auto* m = std::get_if<HeightMap>(&c)) return std::move(*m);
     return std::get<Profile>(std::move(c));
   }
+  if (format == "gwy") return read_gwyddion_gwy(path, ch);
   if (format == "plu") return read_sensofar_plu(path);
   if (format == "nms") return read_nanofocus_nms(path);
   if (format == "hfm") return read_hfm(path);
@@ -207,6 +209,7 @@ std::vector<std::string> surface_channels(const std::string& path) {
   if (format == "mi") return molecular_imaging_channels(path);
   if (format == "opd") return wyko_opd_channels(path);
   if (format == "opdx") return bruker_opdx_channels(path);
+  if (format == "gwy") return gwyddion_gwy_channels(path);
   if (const char* why = refusal(format)) internal::fail(path, why);
   const Surface s = read_surface(path);
   const SurfaceMetadata& m =
@@ -249,7 +252,8 @@ std::vector<SurfaceFormat> surface_formats() {
       {"datx", "datx", "Zygo DATX (HDF5, Mx)", false, false, false, refusal("datx")},
       {"vk4", "vk4 vk6", "Keyence VK-X confocal", false, false, false, refusal("vk4")},
       {"lext", "lext", "Olympus LEXT OLS", false, false, false, refusal("lext")},
-      {"gwy", "gwy", "Gwyddion native", false, false, false, refusal("gwy")},
+      {"gwy", "gwy", "Gwyddion 2 native (GWYP serialisation; any instrument Gwyddion imports)", true, false, true,
+       "channel titles, SI units (non-length z in value_unit), offsets; masks (selections) not read"},
   };
 }
 
