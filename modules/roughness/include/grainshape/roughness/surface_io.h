@@ -32,7 +32,7 @@ struct SurfaceReadOptions {
 
 /// Short name of the file's format ("x3p", "al3d", "nanoscope", ... as in surface_formats()), from its first
 /// bytes or, for formats without a signature (Sensofar PLU, NanoFocus NMS, text), its extension; "" if unknown.
-/// Formats recognised but not read (OPDx, MNT, DATX, VK4, LEXT, GWY) have their own names too.
+/// Formats recognised but not read (MNT, DATX, VK4, LEXT) have their own names too.
 /// \throw IOError when the file cannot be opened.
 [[nodiscard]] std::string detect_surface_format(const std::string& path);
 
