@@ -751,3 +751,22 @@ TEST_CASE("gwyddion-2.62-small.gwy: a file Gwyddion's own library wrote", "[roug
   CHECK(ph.metadata.value_unit == "deg");
   CHECK(ph.z(11, 15) == 0.25 * 191);
 }
+
+TEST_CASE("instrument dates reach X3P's Record2 as ISO 8601", "[roughness][formats][convert]") {
+  if (!have_shared_format("di-1.di")) return;
+  const std::string out = (roughness_test::scratch() / "di.x3p").string();
+  convert_to_x3p(shared("di-1.di"), out);
+  const HeightMap x = std::get<HeightMap>(read_surface(out));
+  CHECK(x.metadata.date == "2016-01-12T09:57:48"); // "09:57:48 AM Tue Jan 12 2016"
+  CHECK(x.metadata.vendor == "Bruker");
+  CHECK(x.metadata.instrument == "Dimension V");
+  CHECK(x.metadata.comment.find("channel Height") != std::string::npos);
+  CHECK(x.metadata.comment.find("date 09:57:48 AM Tue Jan 12 2016") != std::string::npos);
+  const std::string o = (roughness_test::scratch() / "opdx.x3p").string();
+  convert_to_x3p(local("opdx-3.opdx"), o); // "2/11/2021 11:39:13 PM": month/day/year, PM
+  CHECK(std::get<HeightMap>(read_surface(o)).metadata.date == "2021-02-11T23:39:13");
+  if (!have_shared_format("mi-1.mi")) return;
+  const std::string mo = (roughness_test::scratch() / "mi.x3p").string();
+  convert_to_x3p(shared("mi-1.mi"), mo); // "Tue Feb 18 15:00:51 2014"
+  CHECK(std::get<HeightMap>(read_surface(mo)).metadata.date == "2014-02-18T15:00:51");
+}

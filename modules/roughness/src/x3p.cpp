@@ -1,6 +1,7 @@
 #include "grainshape/roughness/x3p.h"
 
 #include "internal/md5.h"
+#include "internal/reader_util.h"
 #include "internal/text_io.h"
 
 #include <pugixml.hpp>
@@ -244,11 +245,11 @@ std::string xml_escaped(const std::string& t) {
   return o;
 }
 
-/// ISO 8601 "YYYY-MM-DDTHH:MM:SS" as X3P's xsd:dateTime wants it; anything else becomes the epoch (the source's
-/// own spelling of the date goes into the comment).
+/// ISO 8601 "YYYY-MM-DDTHH:MM:SS" as X3P's xsd:dateTime wants it, parsed from the instrument's date text; a date
+/// that does not parse becomes the epoch (the source's own spelling of the date goes into the comment).
 std::string x3p_date(const std::string& d) {
-  const bool iso = d.size() >= 19 && d[4] == '-' && d[7] == '-' && d[10] == 'T' && d[13] == ':' && d[16] == ':';
-  return iso ? d.substr(0, 19) : "1970-01-01T00:00:00";
+  const std::string iso = internal::iso8601_date(d);
+  return iso.empty() ? "1970-01-01T00:00:00" : iso;
 }
 
 std::string fmt(double v) {

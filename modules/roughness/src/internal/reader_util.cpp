@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 namespace grainshape::roughness::internal {
 
@@ -56,6 +57,53 @@ void check_grid_size(const std::string& path, long long rows, long long cols) {
 
 void check_step(const std::string& path, double step, const char* what) {
   if (!std::isfinite(step) || !(step > 0)) fail(path, std::string(what) + " is zero, negative or not a number");
+}
+
+std::string iso8601_date(const std::string& text) {
+  if (text.size() >= 19 && text[4] == '-' && text[7] == '-' && text[10] == 'T') return text.substr(0, 19);
+  static const char* const months[] = {"jan", "feb", "mar", "apr", "may", "jun",
+                                       "jul", "aug", "sep", "oct", "nov", "dec"};
+  int year = -1, month = -1, day = -1, hour = 0, minute = 0, second = 0;
+  bool pm = false, am = false;
+  std::vector<std::string> tokens;
+  for (std::size_t i = 0; i < text.size();) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == ',')) ++i;
+    std::size_t j = i;
+    while (j < text.size() && text[j] != ' ' && text[j] != ',') ++j;
+    if (j > i) tokens.push_back(lower(text.substr(i, j - i)));
+    i = j;
+  }
+  const auto all_digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 4 &&
+           std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  bool month_named = false;
+  for (const std::string& t : tokens) {
+    if (t == "pm") pm = true;
+    else if (t == "am") am = true;
+    else if (t.find(':') != std::string::npos) {
+      if (std::sscanf(t.c_str(), "%d:%d:%d", &hour, &minute, &second) < 2) return "";
+    } else if (t.find('/') != std::string::npos) {
+      if (std::sscanf(t.c_str(), "%d/%d/%d", &month, &day, &year) != 3) return "";
+    } else if (const auto it = std::find_if(std::begin(months), std::end(months),
+                                            [&](const char* m) { return t.size() >= 3 && t.compare(0, 3, m) == 0; });
+               it != std::end(months)) {
+      month = static_cast<int>(it - std::begin(months)) + 1;
+      month_named = true;
+    } else if (all_digits(t)) {
+      const int v = std::stoi(t);
+      if (t.size() == 4) year = v;
+      else if (month_named && day < 0) day = v;
+    }
+  }
+  if (pm && hour < 12) hour += 12;
+  if (am && hour == 12) hour = 0;
+  if (year < 1900 || year > 2200 || month < 1 || month > 12 || day < 1 || day > 31 || hour < 0 || hour > 23 ||
+      minute < 0 || minute > 59 || second < 0 || second > 60)
+    return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", year, month, day, hour, minute, second);
+  return buf;
 }
 
 std::string latin1_to_utf8(const std::string& s) {

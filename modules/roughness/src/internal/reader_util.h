@@ -23,6 +23,11 @@ void check_grid_size(const std::string& path, long long rows, long long cols);
 /// Fails unless the step is finite and > 0.
 void check_step(const std::string& path, double step, const char* what);
 
+/// An instrument's date text as ISO 8601 "YYYY-MM-DDTHH:MM:SS", or "" when it does not parse. Understood: ISO
+/// itself, "Tue Jan 12 2016" / "Fri Mar 10 16:35:59 2023" styles (English month names, the time anywhere, AM/PM),
+/// and month/day/year with '/' (Wyko, Vision64).
+std::string iso8601_date(const std::string& text);
+
 /// Latin-1 text as UTF-8 (headers of old instruments write µ as 0xB5).
 std::string latin1_to_utf8(const std::string& s);
 
