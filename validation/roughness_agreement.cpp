@@ -11,6 +11,11 @@
 // gwy_data_field_get_stats, _get_min_max, _get_surface_slope, _get_surface_area, and the Gaussian filter
 // gwy_data_field_filter_gaussian with σ = αλc/√(2π) against ours away from the borders).
 //
+// The instrument-format readers (../shared/data/roughness/formats, SurfaceTopography's example files) are compared
+// with the grid sizes, physical sizes and RMS heights SurfaceTopography's tests (test/IO/test_<format>.py) state
+// for those files. Gwyddion cannot take part there: Debian's libgwyddion20 has the processing library but not
+// Gwyddion's file modules (they come with the gwyddion application package), so no live read is possible.
+//
 // Usage: roughness_agreement OUT.csv [SHARED_DATA_DIR]  (default: the ../shared/data beside the source
 // tree). When the shared files are absent the shared rows are skipped with a note on stderr; the
 // synthetic rows are always written.
@@ -26,6 +31,7 @@
 #include <grainshape/roughness/metropro.h>
 #include <grainshape/roughness/profile_parameters.h>
 #include <grainshape/roughness/profile_text.h>
+#include <grainshape/roughness/surface_io.h>
 #include <grainshape/roughness/x3p.h>
 
 #include <algorithm>
@@ -35,9 +41,12 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #ifdef GRAINSHAPE_HAVE_GWYDDION
+#include <libgwyddion/gwycontainer.h>
+#include <libgwyddion/gwyserializable.h>
 #include <libprocess/gwyprocess.h>
 #endif
 
@@ -128,6 +137,52 @@ void gwyddion_filter_row(const char* surface, const HeightMap& m, double lc_pixe
       "gwy_data_field_filter_gaussian; interior beyond lambda_c from the borders", 0.0, 1e-5);
 }
 
+/// Our .gwy reader on a file Gwyddion's own library serialises (a GwyContainer with two GwyDataFields, titles,
+/// SI units, an x offset), as Gwyddion's file module writes it after the "GWYP" magic: sizes, offsets and every
+/// height must come back exactly, and the non-length channel keep its unit.
+void gwyddion_gwy_rows(const HeightMap& m, const std::filesystem::path& scratch) {
+  const int nx = int(m.cols()), ny = int(m.rows());
+  GwyDataField* f = gwy_data_field_new(nx, ny, nx * m.dx, ny * m.dy, FALSE);
+  double* d = gwy_data_field_get_data(f);
+  for (Eigen::Index k = 0; k < m.z.size(); ++k) d[k] = m.z.data()[k];
+  gwy_data_field_set_xoffset(f, 3 * m.dx);
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_xy(f), "m");
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_z(f), "m");
+  GwyDataField* phase = gwy_data_field_new_alike(f, TRUE);
+  gwy_data_field_fill(phase, 42.0);
+  gwy_si_unit_set_from_string(gwy_data_field_get_si_unit_z(phase), "deg");
+  GwyContainer* c = gwy_container_new();
+  gwy_container_set_object_by_name(c, "/0/data", f);
+  gwy_container_set_const_string_by_name(c, "/0/data/title", reinterpret_cast<const guchar*>("Height"));
+  gwy_container_set_object_by_name(c, "/1/data", phase);
+  gwy_container_set_const_string_by_name(c, "/1/data/title", reinterpret_cast<const guchar*>("Phase"));
+  GByteArray* bytes = gwy_serializable_serialize(G_OBJECT(c), nullptr);
+  const std::string path = (scratch / "roughness_agreement_gwyddion.gwy").string();
+  std::FILE* fp = std::fopen(path.c_str(), "wb");
+  if (!fp) throw std::runtime_error("cannot write " + path);
+  std::fwrite("GWYP", 1, 4, fp);
+  std::fwrite(bytes->data, 1, bytes->len, fp);
+  std::fclose(fp);
+  g_byte_array_free(bytes, TRUE);
+  const HeightMap r = std::get<HeightMap>(read_surface(path));
+  const HeightMap p = std::get<HeightMap>(read_surface(path, {"Phase"}));
+  double worst = 0;
+  for (Eigen::Index k = 0; k < m.z.size(); ++k) worst = std::max(worst, std::abs(r.z.data()[k] - m.z.data()[k]));
+  const char* g = "Gwyddion 2.62 (live)";
+  const char* proc = "GwyContainer serialised by libgwyddion, read by read_gwyddion_gwy";
+  const char* s = "random 300x300 as .gwy";
+  row(s, g, "columns", double(r.cols()), "exact", proc, double(nx), 0);
+  row(s, g, "rows", double(r.rows()), "exact", proc, double(ny), 0);
+  row(s, g, "dx", r.dx, "exact", proc, gwy_data_field_get_dx(f));
+  row(s, g, "dy", r.dy, "exact", proc, gwy_data_field_get_dy(f));
+  row(s, g, "x offset", r.x0, "exact", proc, gwy_data_field_get_xoffset(f));
+  row(s, g, "max |z read - z written|", worst, "exact", proc, 0.0, 0);
+  row(s, g, "phase channel value (deg)", p.z(7, 11), "exact", "value unit kept: deg", 42.0, 0);
+  g_object_unref(c);
+  g_object_unref(phase);
+  g_object_unref(f);
+}
+
 /// Synthetic square maps: a 2-D sinusoid and a seeded random surface with a Gaussian correlation.
 void gwyddion_synthetic_rows() {
   using std::numbers::pi;
@@ -147,6 +202,7 @@ void gwyddion_synthetic_rows() {
   }
   r = gaussian_lowpass(r, 4.0); // correlation length ~λc/2
   gwyddion_rows("random 300x300 (low-passed white noise)", r);
+  gwyddion_gwy_rows(r, std::filesystem::temp_directory_path());
   gwyddion_filter_row("random 300x300 (low-passed white noise)", r, 20);
   gwyddion_filter_row("A sin(kx) sin(ky) 256x256", s, 40);
 }
@@ -227,6 +283,119 @@ void shared_rows(const std::filesystem::path& dir) {
   }
 }
 
+/// SurfaceTopography's rms_height_from_profile: every line along x minus its own mean, RMS over all points.
+double rms_profile(const HeightMap& m) {
+  double s = 0;
+  long long n = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    double mean = 0;
+    long long k = 0;
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) mean += m.z(i, j), ++k;
+    if (k == 0) continue;
+    mean /= double(k);
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m.is_valid(i, j)) s += (m.z(i, j) - mean) * (m.z(i, j) - mean), ++n;
+  }
+  return std::sqrt(s / double(n));
+}
+
+HeightMap transposed(const HeightMap& m) {
+  HeightMap t = m;
+  t.z = m.z.transpose();
+  if (m.has_mask()) t.valid = m.valid.transpose();
+  std::swap(t.dx, t.dy);
+  return t;
+}
+
+/// The instrument samples against SurfaceTopography's test values (lengths converted to the unit they print).
+void format_rows(const std::filesystem::path& dir) {
+  const auto have = [&](const char* f) {
+    if (std::filesystem::exists(dir / f)) return true;
+    std::fprintf(stderr, "roughness_agreement: %s absent: its rows skipped\n", (dir / f).string().c_str());
+    return false;
+  };
+  const auto map = [&](const char* f) { return std::get<HeightMap>(read_surface((dir / f).string())); };
+  ArealOptions ao;
+  ao.autocorrelation = false;
+  FormOptions curv;
+  curv.type = FormType::Polynomial;
+  curv.degree = 2;
+  const char* st = "SurfaceTopography";
+  const char* raw = "mean removed";
+  const char* prof = "each line along x minus its mean";
+  const char* quad = "quadratic (detrend 'curvature') removed";
+  if (have("al3d-1.al3d")) {
+    const HeightMap m = map("al3d-1.al3d");
+    const char* s = "al3d-1.al3d";
+    row(s, st, "physical size x [m]", m.dx * double(m.cols()), "8.76054e-05", "200 points");
+    row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.000129655992", "296 points");
+    const char* f32 =
+        "SurfaceTopography sums in float32 (the file's type): tolerance 5e-6, numpy float64 = ours to 1e-12";
+    row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "exact", f32, 7.688266102603082e-06, 5e-6);
+    row(s, st, "rms_height_from_profile x [m]", rms_profile(m), "exact", f32, 3.915731160953795e-06, 5e-6);
+    row(s, st, "rms_height_from_profile y [m]", rms_profile(transposed(m)), "exact", f32, 6.620876133506353e-06, 5e-6);
+  }
+  if (have("plu-1.plu")) {
+    const HeightMap m = map("plu-1.plu");
+    const HeightMap c = remove_form(m, curv).residual;
+    const char* s = "plu-1.plu";
+    row(s, st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "1274.880066", "768 points");
+    row(s, st, "physical size y [um]", 1e6 * m.dy * double(m.rows()), "956.160049", "576 points");
+    row(s, st, "rms_height_from_area [um]", 1e6 * areal_parameters(m, ao).Sq, "2.834391", raw);
+    row(s, st, "rms_height_from_profile [um]", 1e6 * rms_profile(m), "2.833895", prof);
+    row(s, st, "rms_height_from_area [um]", 1e6 * areal_parameters(c, ao).Sq, "0.01818", quad);
+    row(s, st, "rms_height_from_profile [um]", 1e6 * rms_profile(c), "0.018167", quad);
+  }
+  if (have("frt-1.frt")) {
+    const HeightMap m = map("frt-1.frt");
+    const HeightMap c = remove_form(m, curv).residual;
+    const char* s = "frt-1.frt";
+    row(s, st, "physical size x [m]", m.dx * double(m.cols()), "0.012", "500 points");
+    row(s, st, "physical size y [m]", m.dy * double(m.rows()), "0.012", "500 points");
+    const char* unexplained =
+        "NOT reproduced: the layout of their reader gives ours (numpy too); docs/roughness.md FRT";
+    row(s, st, "rms_height_from_area [m]", areal_parameters(m, ao).Sq, "2.047476e-05", unexplained);
+    row(s, st, "rms_height_from_profile [m]", rms_profile(m), "1.23256e-05", unexplained);
+    row(s, st, "rms_height_from_area [m]", areal_parameters(c, ao).Sq, "3.463934e-06", unexplained);
+    row(s, st, "rms_height_from_profile [m]", rms_profile(c), "1.248258e-06", unexplained);
+  }
+  if (have("sur-2.sur")) {
+    const HeightMap m = map("sur-2.sur");
+    row("sur-2.sur", st, "non-measured points", double(m.z.size() - valid_count(m)), "exact",
+        "special points below zmin", 117, 0);
+  }
+  if (have("mi-1.mi")) {
+    const HeightMap m = map("mi-1.mi");
+    row("mi-1.mi", st, "physical size x [m]", m.dx * double(m.cols()), "2e-05", "256 points");
+    row("mi-1.mi", st, "heights[0, 0] [um]", 1e6 * m.z(0, 0), "-0.4986900329589844", "Topography channel, y up");
+  }
+  if (have("opd-1.opd")) {
+    const HeightMap m = map("opd-1.opd");
+    row("opd-1.opd", st, "physical size x [mm]", 1e3 * m.dx * double(m.cols()), "0.125909140", "640 points");
+    row("opd-1.opd", st, "physical size y [mm]", 1e3 * m.dy * double(m.rows()), "0.094431855", "480 points");
+  }
+  if (have("tmd-1.tmd")) {
+    const HeightMap m = map("tmd-1.tmd");
+    row("tmd-1.tmd", st, "physical size x [um]", 1e6 * m.dx * double(m.cols()), "exact", "their rtol 1e-3", 18.9566,
+        1e-3);
+  }
+  if (have("hfm-1.hfm")) {
+    const Profile p = std::get<Profile>(read_surface((dir / "hfm-1.hfm").string()));
+    row("hfm-1.hfm", st, "physical size [mm]", 1e3 * p.dx * double(p.size()), "4.8", "9600 points");
+    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(p).Rq, "exact",
+        "mean removed; their rtol 1e-3", 0.000906, 1e-3);
+    row("hfm-1.hfm", st, "rms_height_from_profile [mm]", 1e3 * profile_parameters(remove_form(p, 2)).Rq, "exact",
+        "quadratic removed; their rtol 1e-3", 0.000138, 1e-3);
+  }
+  for (const char* g : {"gwyddion-export-english.txt", "gwyddion-export-german.txt"})
+    if (have(g)) {
+      const HeightMap m = map(g);
+      row(g, st, "physical size x [m]", m.dx * double(m.cols()), "exact", "12.34 um in the header", 12.34e-6);
+      row(g, st, "physical size y [m]", m.dy * double(m.rows()), "exact", "5678.9 nm in the header", 5678.9e-9);
+    }
+}
+
 void synthetic_rows() {
   using std::numbers::pi;
   // z = A sin(2πx/λ) on 64 × 1024 nodes, λ = 128 dx: whole periods, so the discrete means are the exact ones.
@@ -275,6 +444,7 @@ int main(int argc, char** argv) {
 #endif
   try {
     if (std::filesystem::is_directory(dir)) shared_rows(dir);
+    if (std::filesystem::is_directory(dir / "formats")) format_rows(dir / "formats");
     else std::fprintf(stderr, "roughness_agreement: %s absent: shared-file rows skipped\n", dir.string().c_str());
     synthetic_rows();
 #ifdef GRAINSHAPE_HAVE_GWYDDION
