@@ -1,5 +1,5 @@
 # grainshape::core — mesh type, I/O, checks and repair, mass properties, convex hull, transforms.
-# CGAL is confined to self_intersections.cpp and convex_hull.cpp; GMP to mass_properties_exact.cpp;
+# CGAL is confined to self_intersections.cpp, convex_hull.cpp and signed_distance_grid.cpp (AABB tree); GMP to mass_properties_exact.cpp;
 # assimp to io_assimp.cpp; nlohmann-json to io_gltf.cpp; libzip and pugixml to io_3mf.cpp (linked by
 # full path, as the roughness module does for X3P, so that a static build's exported target needs no
 # imported targets of theirs).
@@ -31,6 +31,7 @@ grainshape_add_module(NAME core
     src/mass_properties.cpp
     src/mass_properties_exact.cpp
     src/convex_hull.cpp
+    src/signed_distance_grid.cpp
     src/transforms.cpp
     src/primitives.cpp
     src/internal/topology.cpp

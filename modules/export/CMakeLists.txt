@@ -7,6 +7,7 @@ grainshape_add_module(NAME export
   SOURCES
     src/vtk.cpp
     src/yade.cpp
+    src/yade_levelset.cpp
     src/lammps.cpp
     src/liggghts.cpp
     src/pfc.cpp

@@ -73,6 +73,10 @@ const std::vector<ExportTarget>& registry() {
        [](const Ps& m, const Cs&, const std::string& p, const ExportOptions& o, const Eto& e) {
          return write_yade_potential_particles(m, p, o, e.potential);
        }},
+      {"yade-levelset", true, false, "_yade_levelset.py", "YADE script of LevelSet (LS-DEM) bodies and their distance grids",
+       [](const Ps& m, const Cs&, const std::string& p, const ExportOptions& o, const Eto& e) {
+         return write_yade_levelset(m, p, o, e.levelset);
+       }},
       {"lammps", false, true, ".mol", "LAMMPS molecule file (rigid/small templates)",
        [](const Ps&, const Cs& c, const std::string& p, const ExportOptions& o, const Eto& e) {
          return write_lammps_molecules(c, p, o, e.lammps);

@@ -5,6 +5,10 @@ add_executable(grainshape_export_engine_fixture engine_fixture.cpp)
 target_link_libraries(grainshape_export_engine_fixture PRIVATE grainshape::export)
 target_compile_options(grainshape_export_engine_fixture PRIVATE -Wall -Wextra -Wpedantic)
 grainshape_sanitize(grainshape_export_engine_fixture)
+get_filename_component(GRAINSHAPE_ENGINE_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+target_compile_definitions(grainshape_export_engine_fixture PRIVATE
+  GRAINSHAPE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples/grains"
+  GRAINSHAPE_SHARED_DATA_DIR="${GRAINSHAPE_ENGINE_SHARED_DATA_DIR}")
 
 find_program(GRAINSHAPE_DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT GRAINSHAPE_DEBIAN_PYTHON3)
@@ -15,6 +19,7 @@ endif()
 set(engine_cases
   yade:clumps_A_disc0 yade:clumps_A_disc100 yade:clumps_B_disc0 yade:clumps_B_disc100
   yade:script_A yade:script_B yade:polyhedra_box yade:polyhedra_torus_hull
+  yade:levelset_rock_c10 yade:levelset_rock_c20 yade:levelset_ellipsoid_c20 yade:levelset_sh_c20 yade:levelset_drop
   lammps:molecule_A lammps:molecule_B lammps:molecule_B_mm
   liggghts:multisphere_A_mc liggghts:multisphere_B_mc liggghts:multisphere_B_exact
   calculix:c3d4_box calculix:c3d10_box calculix:c3d4_ellipsoid

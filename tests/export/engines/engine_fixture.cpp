@@ -3,6 +3,7 @@
 // program and compares. Usage: grainshape_export_engine_fixture CASE WORKDIR
 #include "grainshape/clump/union_properties.h"
 #include "grainshape/core/convex_hull.h"
+#include "grainshape/core/io.h"
 #include "grainshape/core/mass_properties.h"
 #include "grainshape/core/primitives.h"
 #include "grainshape/core/transforms.h"
@@ -11,6 +12,7 @@
 #include "grainshape/export/liggghts.h"
 #include "grainshape/export/vtk.h"
 #include "grainshape/export/yade.h"
+#include "grainshape/export/yade_levelset.h"
 
 #include <Eigen/Geometry>
 
@@ -21,6 +23,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 
 using namespace grainshape;
@@ -62,6 +65,22 @@ void moments(Expected& e, const std::string& prefix, const Eigen::Vector3d& m) {
   e.set(prefix + "1", m(0));
   e.set(prefix + "2", m(1));
   e.set(prefix + "3", m(2));
+}
+
+// Bundled grains (examples/grains) and the shared sample (../shared/data), when present.
+const std::string examples_dir = GRAINSHAPE_EXAMPLES_DIR;
+const std::string shared_dir = GRAINSHAPE_SHARED_DATA_DIR;
+constexpr int skip_code = 4; // ctest SKIP_RETURN_CODE, passed on by run_engine.py
+
+// The level-set case's grain: "rock" (bundled rock_000.ply, convex), "sh" (the shared sample's
+// non-convex sh_grain_000.ply) or "ellipsoid" (semi-axes 1, 0.6, 0.4 built in code); std::nullopt when
+// the shared sample is absent.
+std::optional<Mesh> levelset_grain(const std::string& which) {
+  if (which == "rock") return read_mesh(examples_dir + "/rock_000.ply");
+  if (which == "ellipsoid") return ellipsoid(1, 0.6, 0.4, 4);
+  const std::string f = shared_dir + "/synthetic_grains/sh_grain_000.ply";
+  if (!std::filesystem::exists(f)) return std::nullopt;
+  return read_mesh(f);
 }
 
 ExportOptions si(double density) {
@@ -170,6 +189,57 @@ int main(int argc, char** argv) {
       e.set("mass", r.particles[0].mass);
       e.set("surface_volume", signed_volume(surface));
       e.set("elements", static_cast<double>(t.T.rows()));
+    } else if (c.rfind("levelset_", 0) == 0 && c != "levelset_drop") {
+      // levelset_<grain>_c<cells per d_eq>: one grain in mm, written in metres.
+      const auto under = c.find("_c", 9);
+      const std::optional<Mesh> m = levelset_grain(c.substr(9, under - 9));
+      if (!m) {
+        std::cout << "SKIP: the shared sample is absent (" << shared_dir << ")\n";
+        return skip_code;
+      }
+      ExportOptions o = si(rho);
+      o.input_unit = LengthUnit::Millimetre;
+      YadeLevelSetOptions l;
+      l.grid.cells_per_d_eq = std::stod(c.substr(under + 2));
+      const std::string script = (dir / "levelset.py").string();
+      const ExportReport r = write_yade_levelset({Particle{"", "g", *m}}, script, o, l);
+      const YadeLevelSetGrain g = read_yade_levelset(script).at(0);
+      const LevelSetGridProperties gp = yade_levelset_grid_properties(g.grid, g.smear_coeff);
+      Eigen::Vector3d gm;
+      Eigen::Matrix3d ga;
+      principal_frame(gp.inertia, gm, ga);
+      e.set("volume", r.particles[0].volume);
+      e.set("mass", r.particles[0].mass);
+      moments(e, "moment", r.particles[0].principal_moments / rho); // geometric (unit density), as YADE's inertia()
+      moments(e, "state_moment", r.particles[0].principal_moments);
+      e.set("grid_volume", gp.volume);
+      moments(e, "grid_centroid", gp.centroid);
+      moments(e, "grid_diagonal", gp.inertia.diagonal());
+      e.set("spacing", g.grid.spacing);
+      e.set("d_eq", std::cbrt(6 * r.particles[0].volume / std::numbers::pi));
+      e.set("surface_nodes", g.surface_nodes);
+    } else if (c == "levelset_drop") {
+      // Three grains (bundled rocks and an ellipsoid, mm) for a gravity deposition onto a box floor.
+      ExportOptions o = si(rho);
+      o.input_unit = LengthUnit::Millimetre;
+      o.original_pose = false;
+      YadeLevelSetOptions l;
+      l.grid.cells_per_d_eq = 12;
+      const ParticleSet ps{Particle{"", "a", read_mesh(examples_dir + "/rock_000.ply")},
+                           Particle{"", "b", read_mesh(examples_dir + "/rock_001.ply")},
+                           Particle{"", "c", ellipsoid(1, 0.6, 0.4, 3)}};
+      const ExportReport r = write_yade_levelset(ps, (dir / "levelset.py").string(), o, l);
+      double mass = 0, radius = 0;
+      for (std::size_t k = 0; k < r.particles.size(); ++k) {
+        mass += r.particles[k].mass;
+        moments(e, "moment" + std::to_string(k) + "_", r.particles[k].principal_moments);
+        const Mesh w = scaled(ps[k].mesh, 1e-3);
+        const Eigen::RowVector3d centroid = mass_properties(w).centroid.transpose();
+        radius = std::max(radius, (w.V.rowwise() - centroid).rowwise().norm().maxCoeff());
+      }
+      e.set("total_mass", mass);
+      e.set("bodies", static_cast<double>(r.particles.size()));
+      e.set("radius", radius);
     } else {
       std::cerr << "unknown case " << c << '\n';
       return 1;

@@ -14,6 +14,7 @@
 #include "grainshape/export/liggghts.h"
 #include "grainshape/export/tetrahedral_mesh.h"
 #include "grainshape/export/yade.h"
+#include "grainshape/export/yade_levelset.h"
 
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct ExportTargetOptions {
   AbaqusOptions abaqus;             ///< abaqus: element type and *ELASTIC
   TetrahedralMeshOptions tetrahedra; ///< abaqus: the Mesh_3 tetrahedralisation of each particle
   PotentialShapeOptions potential;  ///< yade-potential-block, yade-potential-particle
+  YadeLevelSetOptions levelset;     ///< yade-levelset: grid spacing, surface nodes, smearing
   LammpsOptions lammps;             ///< lammps
   LiggghtsOptions liggghts;         ///< liggghts
 };
@@ -44,7 +46,7 @@ struct ExportTarget {
 };
 
 /// Every target, in the documented order (docs/export.md): yade-clumps, yade-polyhedra,
-/// yade-potential-block, yade-potential-particle, lammps, liggghts, pfc, edem, mercurydpm, lmgc90,
+/// yade-potential-block, yade-potential-particle, yade-levelset, lammps, liggghts, pfc, edem, mercurydpm, lmgc90,
 /// blazedem, 3dec, abaqus, vtk.
 const std::vector<ExportTarget>& export_targets();
 
