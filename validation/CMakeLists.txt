@@ -91,3 +91,8 @@ if(TARGET grainshape::roundness AND TARGET grainshape::clump)
   add_executable(extreme_shapes extreme_shapes.cpp)
   target_link_libraries(extreme_shapes PRIVATE grainshape::roundness grainshape::clump grainshape::form)
 endif()
+if(TARGET grainshape::export)
+  # YADE level sets: mass properties of the signed distance grid against the mesh, by grid spacing.
+  add_executable(levelset_convergence levelset_convergence.cpp)
+  target_link_libraries(levelset_convergence PRIVATE grainshape::export)
+endif()

@@ -124,6 +124,15 @@ void add_common_options(CLI::App* c, ExportCommandOptions& o) {
       ->check(finite_positive());
   c->add_option("--poisson", o.poisson_ratio, "abaqus: Poisson's ratio for *ELASTIC (with --young), in (-1, 0.5)")
       ->check(finite_range(-1, 0.5, true, true));
+  c->add_option("--ls-spacing", o.ls_spacing,
+                "yade-levelset: grid spacing in the written file's length unit (default: d_eq / --ls-cells-per-deq)")
+      ->check(finite_positive());
+  c->add_option("--ls-cells-per-deq", o.ls_cells_per_deq,
+                "yade-levelset: grid cells per volume-equivalent diameter (default 20)")
+      ->check(finite_positive());
+  c->add_option("--ls-surface-nodes", o.ls_surface_nodes,
+                "yade-levelset: YADE's nSurfNodes (default: about one per grid cell of surface, at least 102)")
+      ->check(CLI::Range(3, 10000000));
 }
 
 std::string target_list() { return export_target_names(); }
@@ -198,6 +207,9 @@ int run_export(const ExportCommandOptions& o) {
   to.abaqus.young_modulus = o.young_modulus;
   to.abaqus.poisson_ratio = o.poisson_ratio;
   to.tetrahedra.element_size = o.element_size;
+  to.levelset.grid.spacing = o.ls_spacing;
+  to.levelset.grid.cells_per_d_eq = o.ls_cells_per_deq;
+  to.levelset.surface_nodes = o.ls_surface_nodes;
   try {
     validate_export_options(eo);
   } catch (const std::exception& e) {

@@ -28,6 +28,9 @@ struct ExportCommandOptions {
   double element_size = -1;                                ///< abaqus: Mesh_3 element size (input units)
   double young_modulus = std::numeric_limits<double>::quiet_NaN(); ///< abaqus *ELASTIC
   double poisson_ratio = std::numeric_limits<double>::quiet_NaN();
+  double ls_spacing = 0;        ///< yade-levelset: grid spacing in the written file's units (0: from d_eq)
+  double ls_cells_per_deq = 20; ///< yade-levelset: cells per equivalent diameter when ls_spacing is 0
+  int ls_surface_nodes = 0;     ///< yade-levelset: YADE's nSurfNodes (0: about one per cell of surface)
   InputOptions input; ///< images, tetrahedral meshes, point clouds (inputs.h); convert: ConvertOptions::inputs
 };
 

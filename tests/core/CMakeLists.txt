@@ -10,5 +10,6 @@ grainshape_add_test_suite(grainshape_core_tests
     checks_test.cpp
     repair_test.cpp
     convex_hull_test.cpp
+    signed_distance_grid_test.cpp
     far_from_origin_test.cpp
   LIBS grainshape::core)

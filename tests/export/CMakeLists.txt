@@ -3,6 +3,7 @@ grainshape_add_test_suite(grainshape_export_tests
     export_options_test.cpp
     vtk_test.cpp
     yade_test.cpp
+    yade_levelset_test.cpp
     lammps_test.cpp
     clump_formats_test.cpp
     polyhedral_formats_test.cpp

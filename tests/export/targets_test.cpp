@@ -77,9 +77,9 @@ void same_as_direct(const std::string& target, const ParticleSet& ps, const Clum
 TEST_CASE("export registry: names, kinds and suffixes in the documented order", "[export][targets]") {
   const std::vector<ExportTarget>& t = export_targets();
   const std::vector<std::string> names = {"yade-clumps", "yade-polyhedra", "yade-potential-block", "yade-potential-particle",
-                                          "lammps",      "liggghts",       "pfc",                  "edem",
-                                          "mercurydpm",  "lmgc90",         "blazedem",             "3dec",
-                                          "abaqus",      "vtk"};
+                                          "yade-levelset", "lammps",     "liggghts",             "pfc",
+                                          "edem",        "mercurydpm",     "lmgc90",               "blazedem",
+                                          "3dec",        "abaqus",         "vtk"};
   REQUIRE(t.size() == names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     CHECK(t[i].name == names[i]);
@@ -95,6 +95,8 @@ TEST_CASE("export registry: names, kinds and suffixes in the documented order", 
   CHECK((export_target("vtk").takes_meshes && export_target("vtk").takes_clumps));
   CHECK((export_target("pfc").takes_clumps && !export_target("pfc").takes_meshes));
   CHECK((export_target("3dec").takes_meshes && !export_target("3dec").takes_clumps));
+  CHECK((export_target("yade-levelset").takes_meshes && !export_target("yade-levelset").takes_clumps));
+  CHECK(export_target("yade-levelset").suffix == "_yade_levelset.py");
   CHECK(export_target_names().rfind("yade-clumps, yade-polyhedra, ", 0) == 0);
   CHECK(find_export_target("nowhere") == nullptr);
   REQUIRE_THROWS_AS(export_target("nowhere"), InvalidInputError);
@@ -134,10 +136,13 @@ TEST_CASE("write_export: the bytes of each mesh writer", "[export][targets]") {
   eo.original_pose = GENERATE(false, true);
   ExportTargetOptions to;
   to.potential.r_fraction = 0.4;
+  to.levelset.grid.cells_per_d_eq = 6;
+  to.levelset.surface_nodes = 50;
   const std::map<std::string, std::function<ExportReport(const std::string&)>> direct = {
       {"yade-polyhedra", [&](const std::string& p) { return write_yade_polyhedra(ps, p, eo); }},
       {"yade-potential-block", [&](const std::string& p) { return write_yade_potential_blocks(ps, p, eo, to.potential); }},
       {"yade-potential-particle", [&](const std::string& p) { return write_yade_potential_particles(ps, p, eo, to.potential); }},
+      {"yade-levelset", [&](const std::string& p) { return write_yade_levelset(ps, p, eo, to.levelset); }},
       {"lmgc90", [&](const std::string& p) { return write_lmgc90_script(ps, p, eo); }},
       {"blazedem", [&](const std::string& p) { return write_blazedem_pobj(ps, p, eo); }},
       {"3dec", [&](const std::string& p) { return write_3dec_blocks(ps, p, eo); }},

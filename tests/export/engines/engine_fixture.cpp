@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -69,7 +70,9 @@ void moments(Expected& e, const std::string& prefix, const Eigen::Vector3d& m) {
 
 // Bundled grains (examples/grains) and the shared sample (../shared/data), when present.
 const std::string examples_dir = GRAINSHAPE_EXAMPLES_DIR;
-const std::string shared_dir = GRAINSHAPE_SHARED_DATA_DIR;
+// GRAINSHAPE_SHARED_DATA_DIR in the environment overrides the configured folder (to check the skip).
+const std::string shared_dir =
+    std::getenv("GRAINSHAPE_SHARED_DATA_DIR") ? std::getenv("GRAINSHAPE_SHARED_DATA_DIR") : GRAINSHAPE_SHARED_DATA_DIR;
 constexpr int skip_code = 4; // ctest SKIP_RETURN_CODE, passed on by run_engine.py
 
 // The level-set case's grain: "rock" (bundled rock_000.ply, convex), "sh" (the shared sample's

@@ -193,15 +193,16 @@ def yade_levelset(case, workdir, want, exe):
         ok &= check("grid centroid %d (ours)" % (i + 1), r[1 + i], want["grid_centroid%d" % (i + 1)], 1e-9)
         ok &= check("grid inertia %d (ours)" % (i + 1), r[4 + i], want["grid_diagonal%d" % (i + 1)], 1e-9)
     # YADE's grid integration against the mesh (divergence theorem): tolerances shrinking with h
-    # (validation/levelset_convergence.cpp): volume 1.5 (h/d_eq)^2, principal moments 3 (h/d_eq)^2; the
-    # centroid sits (h/2)(1,1,1) off, as YADE puts each voxel at its centre but tests its lowest corner.
-    ok &= check("volume vs mesh", r[0], want["volume"], 1.5 * q)
+    # (validation/levelset_convergence.cpp, 11 grains, h <= d_eq/10: volume within 1.7 (h/d_eq)^2, moments
+    # within 3.6 (h/d_eq)^2): volume 2 (h/d_eq)^2, principal moments 4 (h/d_eq)^2; the centroid sits
+    # (h/2)(1,1,1) off (within 0.033 h there), as YADE puts each voxel at its centre but tests its lowest corner.
+    ok &= check("volume vs mesh", r[0], want["volume"], 2 * q)
     for i, m in enumerate(r[4:7]):
-        ok &= check("moment %d vs mesh" % (i + 1), m, want["moment%d" % (i + 1)], 3 * q)
+        ok &= check("moment %d vs mesh" % (i + 1), m, want["moment%d" % (i + 1)], 4 * q)
     off = max(abs(r[1 + i] - h / 2) for i in range(3))
-    print("centroid - (h/2)(1,1,1): %.3e h (tolerance 0.1 h); |centroid| = %.3f h (tolerance sqrt(3)/2 h + 0.1 h)"
+    print("centroid - (h/2)(1,1,1): %.3e h (tolerance 0.05 h); |centroid| = %.3f h (tolerance sqrt(3)/2 h + 0.05 h)"
           % (off / h, sum(r[1 + i] ** 2 for i in range(3)) ** 0.5 / h))
-    ok &= off < 0.1 * h and sum(r[1 + i] ** 2 for i in range(3)) ** 0.5 < (3 ** 0.5 / 2 + 0.1) * h
+    ok &= off < 0.05 * h and sum(r[1 + i] ** 2 for i in range(3)) ** 0.5 < (3 ** 0.5 / 2 + 0.05) * h
     ok &= check("surface nodes", r[7], want["surface_nodes"], 0)
     ok &= check("mass (exact)", r[8], want["mass"], 1e-12)
     for i, m in enumerate(r[9:12]):
