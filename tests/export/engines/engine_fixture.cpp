@@ -1,6 +1,7 @@
 // Writes one engine test case: the exported file(s) and expected.txt ("key value" lines with our numbers:
 // exact union / divergence-theorem / tetrahedra values). run_engine.py loads the files into the real
 // program and compares. Usage: grainshape_export_engine_fixture CASE WORKDIR
+#include "grainshape/clump/generate_clump.h"
 #include "grainshape/clump/union_properties.h"
 #include "grainshape/core/convex_hull.h"
 #include "grainshape/core/io.h"
@@ -84,6 +85,33 @@ std::optional<Mesh> levelset_grain(const std::string& which) {
   const std::string f = shared_dir + "/synthetic_grains/sh_grain_000.ply";
   if (!std::filesystem::exists(f)) return std::nullopt;
   return read_mesh(f);
+}
+
+// The grains of the deposition cases: three bundled rocks (convex; mm), and their clumps.
+ParticleSet deposit_grains() {
+  ParticleSet ps;
+  for (int k = 0; k < 3; ++k)
+    ps.push_back(Particle{"", "rock_00" + std::to_string(k), read_mesh(examples_dir + "/rock_00" + std::to_string(k) + ".ply")});
+  return ps;
+}
+ClumpSet deposit_clumps() {
+  ClumpSet cs;
+  for (const Particle& p : deposit_grains()) cs.push_back(generate_clump(p.mesh, ClumpMethod::FerellecMcDowell, 12));
+  return cs;
+}
+
+// Inertia tensor of a clump about its sphere-sum centroid (YADE's clump centre), from the exact union.
+Eigen::Matrix3d yade_clump_tensor(const Clump& k, const UnionProperties& u) {
+  Eigen::Vector3d sc = Eigen::Vector3d::Zero();
+  double w = 0;
+  for (Eigen::Index s = 0; s < k.size(); ++s) {
+    const double v = std::pow(k.radii(s), 3);
+    sc += v * k.centres.row(s).transpose();
+    w += v;
+  }
+  sc /= w;
+  const Eigen::Vector3d d = sc - u.centroid;
+  return u.inertia + u.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
 }
 
 ExportOptions si(double density) {
@@ -221,6 +249,54 @@ int main(int argc, char** argv) {
       e.set("spacing", g.grid.spacing);
       e.set("d_eq", std::cbrt(6 * r.particles[0].volume / std::numbers::pi));
       e.set("surface_nodes", g.surface_nodes);
+    } else if (c == "deposit_clumps" || c == "deposit_molecules" || c == "deposit_multisphere") {
+      // Gravity deposition of the clumps of three rocks (mm in, m out): per body mass, moments, the
+      // largest distance from the centroid to a sphere's far side (to size the box), our mass total.
+      ExportOptions o = si(rho);
+      o.input_unit = LengthUnit::Millimetre;
+      const ClumpSet cs = deposit_clumps();
+      ExportReport r;
+      if (c == "deposit_clumps") r = write_yade_clump_script(cs, (dir / "clumps.py").string(), o);
+      if (c == "deposit_molecules") r = write_lammps_molecules(cs, (dir / "clump.mol").string(), o);
+      if (c == "deposit_multisphere") r = write_liggghts_multisphere(cs, (dir / "clump.multisphere").string(), o);
+      double mass = 0, radius = 0;
+      for (std::size_t k = 0; k < cs.size(); ++k) {
+        Clump m = cs[k];
+        m.centres *= 1e-3;
+        m.radii *= 1e-3;
+        const UnionProperties u = union_properties(m, {rho});
+        mass += u.mass;
+        const std::string n = std::to_string(k);
+        e.set("mass" + n, u.mass);
+        moments(e, "moment" + n + "_", u.principal_moments);
+        e.set("yade_trace" + n, yade_clump_tensor(m, u).trace());
+        e.set("spheres" + n, static_cast<double>(m.size()));
+        for (Eigen::Index s = 0; s < m.size(); ++s)
+          radius = std::max(radius, (m.centres.row(s).transpose() - u.centroid).norm() + m.radii(s));
+        e.set("min_radius" + n, m.radii.minCoeff());
+      }
+      e.set("total_mass", mass);
+      e.set("bodies", static_cast<double>(cs.size()));
+      e.set("radius", radius);
+      e.set("files", static_cast<double>(r.files.size()));
+    } else if (c == "deposit_polyhedra") {
+      ExportOptions o = si(rho);
+      o.input_unit = LengthUnit::Metre; // metre grains: the volumetric law allows a longer time step
+      const ParticleSet ps = deposit_grains();
+      const ExportReport r = write_yade_polyhedra(ps, (dir / "polyhedra.txt").string(), o);
+      double mass = 0, radius = 0;
+      for (std::size_t k = 0; k < ps.size(); ++k) {
+        const std::string n = std::to_string(k);
+        mass += r.particles[k].mass;
+        e.set("mass" + n, r.particles[k].mass);
+        moments(e, "moment" + n + "_", r.particles[k].principal_moments);
+        const Mesh& w = ps[k].mesh;
+        const Eigen::RowVector3d centroid = mass_properties(w).centroid.transpose();
+        radius = std::max(radius, (w.V.rowwise() - centroid).rowwise().norm().maxCoeff());
+      }
+      e.set("total_mass", mass);
+      e.set("bodies", static_cast<double>(ps.size()));
+      e.set("radius", radius);
     } else if (c == "levelset_drop") {
       // Three grains (bundled rocks and an ellipsoid, mm) for a gravity deposition onto a box floor.
       ExportOptions o = si(rho);

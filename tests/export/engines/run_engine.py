@@ -131,7 +131,7 @@ v_ref = (2 * 9.81 * (2.2 * len(ids)) * R) ** 0.5   # speed after falling the sta
 while steps < %(max_steps)d and time.time() - t0 < %(max_seconds)g:
     O.run(chunk, True)
     steps += chunk
-    vmax = max(max(O.bodies[i].state.vel.norm(), O.bodies[i].state.angVel.norm() * R) for i in ids)
+    vmax = max(max(O.bodies[i].state.vel.norm(), spin(O.bodies[i].state.angVel) * R) for i in ids)
     if steps >= 5000 and vmax < 1e-3 * v_ref:
         break
 print('DROP steps %%d wall %%.1f dt %%.3g vmax %%.6g v_ref %%.6g unbalanced %%.6g' %% (steps, time.time() - t0, O.dt, vmax, v_ref, unbalancedForce()))
@@ -143,6 +143,131 @@ for i in ids:
           min(p[2] for p in pts), min(min(p[0], p[1]) for p in pts), max(max(p[0], p[1]) for p in pts), half,
           b.state.mass, b.state.inertia[0], b.state.inertia[1], b.state.inertia[2], b.state.vel.norm(), b.state.angVel.norm()))
 """
+
+
+# Gravity deposition onto a floor inside four walls, shared by the YADE shapes: each script defines `ids`
+# (the dynamic bodies), `extent(b)` (lowest z and the x/y range of the body's surface points, spheres
+# included by their radius), O.engines and O.dt; this part drops the bodies from a staggered column and
+# runs in chunks until they are at rest or the step/wall-time bound is reached.
+YADE_DEPOSIT_HEAD = """
+import time
+GRAINSHAPE_NO_AUTO = True
+R = %(radius).17g   # largest centroid-to-surface distance of the grains
+half = 3 * R        # half width of the box (walls at x, y = +-half, floor at z = 0)
+"""
+YADE_DEPOSIT_RUN = """
+if 'spin' not in globals():
+    spin = lambda w: w.norm()
+for n, i in enumerate(ids):   # a staggered column: no initial overlaps
+    O.bodies[i].state.pos = O.bodies[i].state.refPos = Vector3((n - 1) * 1.2 * R, 0.3 * R * (n %% 2), (1.5 + 2.2 * n) * R)
+m0 = sum(O.bodies[i].state.mass for i in ids)
+t0 = time.time()
+steps, chunk, vmax = 0, 1000, 1e9
+v_ref = (2 * 9.81 * (2.2 * len(ids)) * R) ** 0.5   # speed after falling the stack height
+while steps < %(max_steps)d and time.time() - t0 < %(max_seconds)g:
+    O.run(chunk, True)
+    steps += chunk
+    vmax = max(max(O.bodies[i].state.vel.norm(), spin(O.bodies[i].state.angVel) * R) for i in ids)
+    if steps >= 5000 and vmax < 1e-3 * v_ref:
+        break
+print('DROP steps %%d wall %%.1f dt %%.3g vmax %%.6g v_ref %%.6g unbalanced %%.6g' %% (steps, time.time() - t0, O.dt, vmax, v_ref, unbalancedForce()))
+print('MASS %%.17g %%.17g' %% (m0, sum(O.bodies[i].state.mass for i in ids)))
+for i in ids:
+    b = O.bodies[i]
+    zmin, xymin, xymax = extent(b)
+    print('GRAIN %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g' %% (b.state.pos[2], zmin, xymin, xymax, half,
+          b.state.mass, b.state.inertia[0], b.state.inertia[1], b.state.inertia[2], b.state.vel.norm(), b.state.angVel.norm()))
+import sys
+sys.stdout.flush()
+"""
+YADE_DEPOSIT_CLUMPS = """
+exec(open('clumps.py').read())
+mat = O.materials.append(FrictMat(density=%(rho).17g, frictionAngle=0.5))
+ids = grainshape_add_clumps(material=mat, place=False, exact=True)
+O.bodies.append(utils.box(center=(0, 0, -R), extents=(half, half, R), fixed=True, material=mat))
+for (p, a) in (((-half, 0, 0), 0), ((half, 0, 0), 0), ((0, -half, 0), 1), ((0, half, 0), 1)):
+    O.bodies.append(utils.wall(p, a, material=mat))
+def extent(b):
+    s = [(O.bodies[m].state.pos, O.bodies[m].shape.radius) for m in b.shape.members.keys()]
+    return (min(p[2] - r for p, r in s), min(min(p[0], p[1]) - r for p, r in s), max(max(p[0], p[1]) + r for p, r in s))
+m_min = min(O.bodies[i].state.mass for i in ids)
+kn = 20 * sum(O.bodies[i].state.mass for i in ids) * 9.81 / (1e-3 * R)
+O.engines = [ForceResetter(),
+             InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb(), Bo1_Wall_Aabb()]),
+             InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+                             [Ip2_FrictMat_FrictMat_FrictPhys(kn=MatchMaker(algo='val', val=kn), ks=MatchMaker(algo='val', val=0.7 * kn))],
+                             [Law2_ScGeom_FrictPhys_CundallStrack()]),
+             NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81))]
+O.dt = 0.1 * (m_min / kn) ** 0.5
+"""
+YADE_DEPOSIT_POLYHEDRA = """
+from yade import ymport
+mat = PolyhedraMat(density=%(rho).17g, young=1e8, poisson=0.25, frictionAngle=0.5)
+O.materials.append(mat)
+ids = O.bodies.append(ymport.textPolyhedra('polyhedra.txt', material=mat))
+for (p, a) in (((0, 0, 0), 2), ((-half, 0, 0), 0), ((half, 0, 0), 0), ((0, -half, 0), 1), ((0, half, 0), 1)):
+    O.bodies.append(utils.wall(p, a, material=mat))
+def extent(b):
+    pts = [b.state.pos + b.state.ori * v for v in b.shape.v]
+    return (min(p[2] for p in pts), min(min(p[0], p[1]) for p in pts), max(max(p[0], p[1]) for p in pts))
+O.engines = [ForceResetter(),
+             InsertionSortCollider([Bo1_Polyhedra_Aabb(), Bo1_Wall_Aabb()]),
+             InteractionLoop([Ig2_Polyhedra_Polyhedra_PolyhedraGeom(), Ig2_Wall_Polyhedra_PolyhedraGeom()],
+                             [Ip2_PolyhedraMat_PolyhedraMat_PolyhedraPhys()],
+                             [Law2_PolyhedraGeom_PolyhedraPhys_Volumetric()]),
+             NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81))]
+O.dt = 0.2 * (min(O.bodies[i].state.mass for i in ids) / (1e8 * R)) ** 0.5
+# A Polyhedra contact is one point, so nothing resists a spin about the vertical: rest is judged on the
+# translation and the horizontal components of the angular velocity.
+spin = lambda w: (w[0] ** 2 + w[1] ** 2) ** 0.5
+"""
+
+
+def yade_deposit(case, workdir, want, exe):
+    """Gravity deposition of exported grains (YADE clumps or Polyhedra): at rest within the bounds,
+    mass conserved, every grain above the floor and inside the walls, YADE's inertia = the export's."""
+    rho = 2650.0
+    body = {"deposit_clumps": YADE_DEPOSIT_CLUMPS, "deposit_polyhedra": YADE_DEPOSIT_POLYHEDRA}[case]
+    script = (YADE_DEPOSIT_HEAD + body + YADE_DEPOSIT_RUN) % {"rho": rho, "radius": want["radius"], "max_steps": 300000,
+                                                             "max_seconds": 50}
+    with open(os.path.join(workdir, "load.py"), "w") as f:
+        f.write(script)
+    rc, out = run([exe, "-n", "-x", "load.py"], workdir, timeout=300)
+    return deposit_checks(rc, out, want, case)
+
+
+def deposit_checks(rc, out, want, case):
+    drop = [l for l in out.splitlines() if l.startswith("DROP ")]
+    mass = parse_values(out, "MASS")
+    grains = parse_values(out, "GRAIN")
+    if rc != 0 or not drop or len(mass) != 1 or len(grains) != int(want["bodies"]):
+        print(out[-4000:])
+        fail("the engine exited with %d; the deposition printed no result" % rc)
+    print(drop[0])
+    t = drop[0].split()
+    vmax, v_ref = float(t[8]), float(t[10])
+    R = want["radius"]
+    ok = check("total mass before", mass[0][0], want["total_mass"], 1e-12)
+    ok &= check("total mass after", mass[0][1], want["total_mass"], 1e-12)
+    rest = vmax < 1e-3 * v_ref
+    print("at rest: max speed %.3e (also angular x R) < 1e-3 x %.3e: %s" % (vmax, v_ref, rest))
+    ok &= rest
+    for k, g in enumerate(grains):
+        zc, zmin, xymin, xymax, half = g[0:5]
+        # Soft contacts overlap a little: allow 1 % of R below the floor (z = 0) and beyond the walls.
+        above = zc > 0 and zmin > -0.01 * R
+        inside = xymin > -half - 0.01 * R and xymax < half + 0.01 * R
+        print("grain %d: centroid z %.4g R, lowest point %.3e R, inside |x|,|y| <= %.4g R: above %s, inside %s"
+              % (k, zc / R, zmin / R, max(-xymin, xymax) / R, above, inside))
+        ok &= above and inside
+        ok &= check("grain %d mass" % k, g[5], want["mass%d" % k], 1e-12)
+        if case == "deposit_clumps":
+            # YADE keeps the diagonal of our tensor in its own clump axes: the trace is invariant.
+            ok &= check("grain %d inertia trace" % k, sum(g[6:9]), want["yade_trace%d" % k], 1e-9)
+        else:
+            for i, m in enumerate(sorted(g[6:9])):
+                ok &= check("grain %d moment %d" % (k, i + 1), m, want["moment%d_%d" % (k, i + 1)], 1e-9)
+    return ok
 
 
 def yade_levelset(case, workdir, want, exe):
@@ -214,6 +339,8 @@ def yade(case, workdir, want):
     exe = need("yade")
     if case.startswith("levelset_"):
         return yade_levelset(case, workdir, want, exe)
+    if case.startswith("deposit_"):
+        return yade_deposit(case, workdir, want, exe)
     if case.startswith("clumps_"):
         disc = int(case.rsplit("_disc", 1)[1])
         script = YADE_CLUMPS % {"disc": disc}
