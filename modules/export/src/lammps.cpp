@@ -4,6 +4,8 @@
 #include "internal/paths.h"
 #include "internal/prepare.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -11,6 +13,39 @@
 namespace grainshape {
 
 using detail::fmt;
+
+namespace {
+
+// Per-sphere masses for LAMMPS: LAMMPS applies gravity (and any body force) to each atom, so the atoms'
+// mass centroid must be the body's centre of mass, or gravity exerts a spurious couple M g × (c_atoms − c)
+// (LAMMPS itself warns "Gravity may not be correctly applied to rigid bodies if they consist of overlapped
+// particles"). Start from the union mass shared by sphere volume (w), then make the smallest relative
+// change Σ (m_i − w_i)² / w_i with Σ m_i = M and Σ m_i x_i = M·centroid = 0 (principal frame): the
+// Lagrange solution m = w + W Aᵀ λ, (A W Aᵀ) λ = b − A w, A = [1; x; y; z]. Collinear or coplanar
+// centres make A W Aᵀ singular; the least-squares solve then leaves the already-zero moments alone.
+// Returns false (and w) when a mass would be negative.
+bool balanced_masses(const Clump& c, double mass, Eigen::VectorXd& m) {
+  const Eigen::Index n = c.size();
+  Eigen::VectorXd w(n);
+  double vsum = 0;
+  for (Eigen::Index s = 0; s < n; ++s) vsum += std::pow(c.radii(s), 3);
+  for (Eigen::Index s = 0; s < n; ++s) w(s) = mass * std::pow(c.radii(s), 3) / vsum;
+  Eigen::MatrixXd A(4, n);
+  A.row(0).setOnes();
+  A.bottomRows(3) = c.centres.transpose();
+  Eigen::Vector4d b(mass, 0, 0, 0);
+  const Eigen::MatrixXd AW = A * w.asDiagonal();
+  const Eigen::Matrix4d N = AW * A.transpose();
+  const Eigen::Vector4d lambda = N.completeOrthogonalDecomposition().solve(b - A * w);
+  m = w + AW.transpose() * lambda;
+  if ((m.array() <= 0).any()) {
+    m = w;
+    return false;
+  }
+  return true;
+}
+
+} // namespace
 
 ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& path, const ExportOptions& options,
                                     const LammpsOptions& lammps) {
@@ -21,8 +56,10 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
   for (std::size_t i = 0; i < clumps.size(); ++i) {
     const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
     const Clump& c = p.clump;
-    double vsum = 0;
-    for (Eigen::Index s = 0; s < c.size(); ++s) vsum += std::pow(c.radii(s), 3);
+    Eigen::VectorXd masses;
+    if (!balanced_masses(c, p.info.mass, masses))
+      report.warnings.push_back(p.info.name + ": no positive sphere masses put the atoms' mass centre at the union's "
+                                              "centroid; masses shared by sphere volume (LAMMPS' gravity then exerts a couple)");
     const Eigen::Vector3d& I = p.info.principal_moments;
     std::ostringstream o;
     o << "# grainshape export: clump '" << p.info.name << "' for fix rigid/small (length " << unit_symbol(options.output_unit)
@@ -39,7 +76,7 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
     for (Eigen::Index s = 0; s < c.size(); ++s) o << s + 1 << ' ' << fmt(2 * c.radii(s)) << '\n';
     o << "\nMasses\n\n";
     for (Eigen::Index s = 0; s < c.size(); ++s)
-      o << s + 1 << ' ' << fmt(p.info.mass * std::pow(c.radii(s), 3) / vsum) << '\n';
+      o << s + 1 << ' ' << fmt(masses(s)) << '\n';
     const std::string file = detail::numbered_path(path, i, clumps.size());
     detail::write_text(file, o.str());
     report.files.push_back(file);
@@ -58,8 +95,13 @@ std::string lammps_commands(const ExportReport& report, const ExportOptions& opt
   o << "atom_style hybrid sphere molecular\natom_modify map array\n";
   for (std::size_t i = 0; i < report.files.size(); ++i)
     o << "molecule " << report.particles[i].name << ' ' << std::filesystem::path(report.files[i]).filename().string() << '\n';
-  o << "# after create_box: one rigid/small fix for the templates, then insert with fix deposit/pour ... mol <name> rigid grainshape_rigid\n";
-  o << "# fix grainshape_rigid all rigid/small molecule mol " << (report.particles.empty() ? "grain" : report.particles[0].name) << '\n';
+  o << "# or all templates as one set (fix deposit/pour ... mol grainshape_set molfrac ... picks among them):\n# molecule grainshape_set";
+  for (const auto& f : report.files) o << ' ' << std::filesystem::path(f).filename().string();
+  o << "\n# after create_box: one rigid/small fix for the templates, then insert with fix deposit/pour ... mol <name> rigid grainshape_rigid.\n"
+       "# 'reinit no' keeps the files' exact mass and inertia: by default rigid/small recomputes them from the atoms\n"
+       "# (point masses) at the start of every later run command.\n";
+  o << "# fix grainshape_rigid all rigid/small molecule mol " << (report.particles.empty() ? "grain" : report.particles[0].name)
+    << " reinit no\n";
   return o.str();
 }
 

@@ -410,6 +410,8 @@ run 1
 
 def lammps(case, workdir, want):
     exe = need("lmp")
+    if case == "deposit_molecules":
+        return lammps_deposit(workdir, want, exe)
     s = want["length_scale"]
     with open(os.path.join(workdir, "in.clump"), "w") as f:
         f.write(LAMMPS_IN % {"L": 20 * s, "l": s, "cut": 5 * s})
@@ -427,6 +429,101 @@ def lammps(case, workdir, want):
     ok = check("mass", r[0], want["mass"], 1e-9)
     for i, m in enumerate(sorted(r[1:4])):
         ok &= check("moment %d" % (i + 1), m, want["moment%d" % (i + 1)], 1e-9)
+    return ok
+
+
+# Gravity deposition of three rigid/small clumps inserted one by one by fix deposit (one per template of a
+# molecule set) onto a granular floor inside granular side walls; Hookean contacts with normal damping.
+# 'reinit no' keeps the molecule files' mass and inertia through the second run command (the default
+# recomputes them from the atoms). Bounded: a fixed step count and 'timer timeout'.
+LAMMPS_DEPOSIT = """units si
+atom_style hybrid sphere molecular
+atom_modify map array
+boundary f f f
+newton off
+comm_modify vel yes
+variable R equal %(R).17g
+variable L equal 3*${R}
+variable H equal 12*${R}
+region box block -${L} ${L} -${L} ${L} -${R} ${H} units box
+create_box 1 box
+molecule set clump_1.mol clump_2.mol clump_3.mol
+variable kn equal %(kn).17g
+variable gn equal %(gn).17g
+pair_style gran/hooke/history ${kn} NULL ${gn} NULL 0.5 1
+pair_coeff * *
+neigh_modify exclude molecule/intra all
+neighbor ${R} bin
+fix rigid all rigid/small molecule mol set reinit no
+fix grav all gravity 9.81 vector 0 0 -1
+fix floor all wall/gran hooke/history ${kn} NULL ${gn} NULL 0.5 1 zplane 0 NULL
+fix sidex all wall/gran hooke/history ${kn} NULL ${gn} NULL 0.5 1 xplane -${L} ${L}
+fix sidey all wall/gran hooke/history ${kn} NULL ${gn} NULL 0.5 1 yplane -${L} ${L}
+region r1 block -0.2 0.2 -0.2 0.2 2.5 2.6
+region r2 block -0.2 0.2 -0.2 0.2 5.0 5.1
+region r3 block -0.2 0.2 -0.2 0.2 7.5 7.6
+fix d1 all deposit 1 0 1 10007 region r1 mol set molfrac 1 0 0 rigid rigid id max units lattice
+fix d2 all deposit 1 0 1 10009 region r2 mol set molfrac 0 1 0 rigid rigid id max units lattice
+fix d3 all deposit 1 0 1 10037 region r3 mol set molfrac 0 0 1 rigid rigid id max units lattice
+timestep %(dt).17g
+variable speed atom sqrt(vx*vx+vy*vy+vz*vz)
+compute vmax all reduce max v_speed
+variable vmax equal c_vmax
+thermo_style custom step atoms c_vmax
+thermo 20000
+fix rest all halt 5000 v_vmax < %(v_rest).17g error continue
+timer timeout %(max_seconds)d
+run %(max_steps)d
+compute r all rigid/local rigid mass inertiax inertiay inertiaz
+dump d all local 1 body.dump c_r[1] c_r[2] c_r[3] c_r[4]
+dump_modify d format float %%.17g
+dump a all custom 1 atoms.dump id mol x y z radius vx vy vz mass
+dump_modify a format float %%.17g
+run 0
+"""
+
+
+def lammps_deposit(workdir, want, exe):
+    R = want["radius"]
+    m = min(want["mass%d" % k] for k in range(3))
+    M = want["total_mass"]
+    kn = 20 * M * 9.81 / (1e-3 * R)        # all the weight squeezes a contact by 0.05 % of R
+    gn = 2 * (kn / m) ** 0.5                # critical damping of the lightest body (gamma_n = damping / m_eff)
+    dt = 0.05 * (m / kn) ** 0.5
+    v_ref = (2 * 9.81 * 7.5 * R) ** 0.5     # speed after falling from the highest insertion region
+    with open(os.path.join(workdir, "in.deposit"), "w") as f:
+        # lattice units of the insertion regions are R
+        f.write(LAMMPS_DEPOSIT.replace("create_box 1 box\n", "create_box 1 box\nlattice sc %.17g\n" % R)
+                % {"R": R, "kn": kn, "gn": gn, "dt": dt, "max_steps": 1000000, "max_seconds": 50, "v_rest": 1e-4 * v_ref})
+    rc, out = run([exe, "-in", "in.deposit", "-log", "log.lammps", "-screen", "screen.txt"], workdir, timeout=300)
+    screen = open(os.path.join(workdir, "screen.txt")).read() if os.path.exists(os.path.join(workdir, "screen.txt")) else ""
+    bodies, atoms = os.path.join(workdir, "body.dump"), os.path.join(workdir, "atoms.dump")
+    if rc != 0 or not os.path.exists(bodies) or not os.path.exists(atoms):
+        print(out + screen[-3000:])
+        fail("lmp exited with %d" % rc)
+    steps = re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", screen)
+    print("LAMMPS ran %s steps of %.3g s" % (steps[0] if steps else "?", dt))
+    rows = [[float(x) for x in l.split()] for l in open(bodies).read().split("ITEM: ENTRIES")[-1].strip().splitlines()[1:] if l.strip()]
+    arows = [[float(x) for x in l.split()] for l in open(atoms).read().split("ITEM: ATOMS")[-1].strip().splitlines()[1:] if l.strip()]
+    ok = check("rigid bodies", len(rows), 3, 0)
+    ok &= check("atoms", len(arows), sum(want["spheres%d" % k] for k in range(3)), 0)
+    ok &= check("total mass (atoms)", sum(a[9] for a in arows), M, 1e-12)
+    ok &= check("total mass (bodies)", sum(r[0] for r in rows), M, 1e-12)
+    for r in rows:  # the templates have distinct masses: match each body to its template by mass
+        k = min(range(3), key=lambda j: abs(r[0] - want["mass%d" % j]))
+        ok &= check("body (template %d) mass" % (k + 1), r[0], want["mass%d" % k], 1e-12)
+        for i, v in enumerate(sorted(r[1:4])):
+            ok &= check("body (template %d) moment %d" % (k + 1, i + 1), v, want["moment%d_%d" % (k, i + 1)], 1e-9)
+    L = 3 * R
+    zmin = min(a[4] - a[5] for a in arows)
+    xymax = max(max(abs(a[2]), abs(a[3])) + a[5] for a in arows)
+    vmax = max((a[6] ** 2 + a[7] ** 2 + a[8] ** 2) ** 0.5 for a in arows)
+    print("lowest sphere bottom %.3e R, largest |x|,|y| + r %.4g R (walls at 3 R), fastest atom %.3e (1e-3 v_ref = %.3e)"
+          % (zmin / R, xymax / R, vmax, 1e-3 * v_ref))
+    ok &= zmin > -0.01 * R and xymax < L + 0.01 * R and vmax < 1e-3 * v_ref
+    for mol in sorted({a[1] for a in arows}):  # every body's centroid above the floor
+        zs = [a[4] for a in arows if a[1] == mol]
+        ok &= sum(zs) / len(zs) > 0
     return ok
 
 

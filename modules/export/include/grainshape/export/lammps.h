@@ -20,8 +20,11 @@ struct LammpsOptions {
 };
 
 /// One molecule file per clump: `path` itself for one clump, `<stem>_<k>.<ext>` (k from 1) for several.
-/// Per-sphere masses are the union mass shared in proportion to sphere volume (they add up to the exact
-/// mass; fix rigid/small takes the body's mass, centre and inertia from the header).
+/// Per-sphere masses add up to the exact union mass and their mass centre is the union's centroid (the
+/// origin): LAMMPS applies gravity per atom, so any other centre would add a couple. They are the volume
+/// shares changed as little as possible (relative least squares) to move the centre; if that needs a
+/// negative mass the volume shares are kept and a warning is reported. fix rigid/small takes the body's
+/// mass, centre and inertia from the header (with `reinit no`, also in later runs: lammps_commands).
 /// \throw InvalidInputError (options, clump), IOError.
 ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& path, const ExportOptions& options,
                                     const LammpsOptions& lammps = {});
