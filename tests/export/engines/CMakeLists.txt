@@ -22,7 +22,7 @@ set(engine_cases
   yade:levelset_rock_c10 yade:levelset_rock_c20 yade:levelset_ellipsoid_c20 yade:levelset_sh_c20 yade:levelset_drop
   yade:deposit_clumps yade:deposit_polyhedra
   lammps:molecule_A lammps:molecule_B lammps:molecule_B_mm lammps:deposit_molecules
-  liggghts:multisphere_A_mc liggghts:multisphere_B_mc liggghts:multisphere_B_exact
+  liggghts:multisphere_A_mc liggghts:multisphere_B_mc liggghts:multisphere_B_exact liggghts:deposit_multisphere
   calculix:c3d4_box calculix:c3d10_box calculix:c3d4_ellipsoid
   vtk:polydata_box vtk:polydata_torus vtk:clump_points)
 foreach(ec IN LISTS engine_cases)

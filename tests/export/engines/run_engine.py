@@ -549,8 +549,112 @@ include clump.liggghts
 """
 
 
+# Gravity deposition of the three multisphere templates, one insert/pack each (its own distribution, so
+# one body per template) onto five granular wall planes; Hertz contacts, restitution 0.3. Runs in chunks
+# until the fastest atom is below 1e-4 of the impact speed, at most max_chunks chunks. Every seed is a
+# prime > 10000 (LIGGGHTS aborts without a message otherwise).
+LIGGGHTS_DEPOSIT = """atom_style sphere
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+variable R equal %(R).17g
+variable L equal 3*${R}
+variable H equal 12*${R}
+region reg block -${L} ${L} -${L} ${L} -${R} ${H} units box
+create_box 1 reg
+neighbor ${R} bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 1e7
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep %(dt).17g
+include clump.liggghts
+fix pdA all particledistribution/discrete 32452843 1 pts1 1.0
+fix pdB all particledistribution/discrete 32452867 1 pts2 1.0
+fix pdC all particledistribution/discrete 32452883 1 pts3 1.0
+fix zwall all wall/gran model hertz tangential history primitive type 1 zplane 0.0
+fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane -${L}
+fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane ${L}
+fix yw1 all wall/gran model hertz tangential history primitive type 1 yplane -${L}
+fix yw2 all wall/gran model hertz tangential history primitive type 1 yplane ${L}
+fix ms all multisphere
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+region i1 block -${L} ${L} -${L} ${L} $(2*v_R) $(4.2*v_R) units box
+region i2 block -${L} ${L} -${L} ${L} $(4.4*v_R) $(6.6*v_R) units box
+region i3 block -${L} ${L} -${L} ${L} $(6.8*v_R) $(9*v_R) units box
+fix ins1 all insert/pack seed 32452919 distributiontemplate pdA maxattempt 500 insert_every once overlapcheck yes all_in yes vel constant 0 0 0 region i1 particles_in_region 1
+fix ins2 all insert/pack seed 32452909 distributiontemplate pdB maxattempt 500 insert_every once overlapcheck yes all_in yes vel constant 0 0 0 region i2 particles_in_region 1
+fix ins3 all insert/pack seed 32452921 distributiontemplate pdC maxattempt 500 insert_every once overlapcheck yes all_in yes vel constant 0 0 0 region i3 particles_in_region 1
+variable speed atom sqrt(vx*vx+vy*vy+vz*vz)
+compute vmax all reduce max v_speed
+variable vmax equal c_vmax
+thermo_style custom step atoms c_vmax
+thermo %(chunk)d
+variable n loop %(max_chunks)d
+label chunk
+run %(chunk)d
+if "${vmax} < %(v_rest).17g" then "jump SELF done"
+next n
+jump SELF chunk
+label done
+dump a all custom 1 atoms.dump id type x y z radius vx vy vz mass
+dump_modify a format "%%d %%d %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g"
+run 0
+"""
+
+
+def liggghts_deposit(workdir, want, exe):
+    R = want["radius"]
+    r = min(want["min_radius%d" % k] for k in range(3))
+    E, nu, rho = 1e7, 0.3, 2650.0
+    G = E / (2 * (1 + nu))
+    dt = 0.2 * 3.141592653589793 * r * (rho / G) ** 0.5 / (0.1631 * nu + 0.8766)  # 20 % of the Rayleigh time
+    v_ref = (2 * 9.81 * 9 * R) ** 0.5
+    with open(os.path.join(workdir, "in.deposit"), "w") as f:
+        f.write(LIGGGHTS_DEPOSIT % {"R": R, "dt": dt, "chunk": 10000, "max_chunks": 300, "v_rest": 1e-4 * v_ref})
+    rc, out = run([exe, "-in", "in.deposit", "-log", "log.liggghts"], workdir, timeout=300)
+    log = open(os.path.join(workdir, "log.liggghts")).read() if os.path.exists(os.path.join(workdir, "log.liggghts")) else ""
+    atoms = os.path.join(workdir, "atoms.dump")
+    if rc != 0 or not os.path.exists(atoms):
+        print(out[-3000:] + log[-3000:])
+        fail("liggghts exited with %d" % rc)
+    steps = sum(int(x) for x in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log))
+    print("LIGGGHTS ran %d steps of %.3g s" % (steps, dt))
+    arows = [[float(x) for x in l.split()] for l in open(atoms).read().split("ITEM: ATOMS")[-1].strip().splitlines()[1:] if l.strip()]
+    ok = check("atoms", len(arows), sum(want["spheres%d" % k] for k in range(3)), 0)
+    # A multisphere atom carries its body's mass: the bodies are the distinct masses, one per template.
+    masses = sorted({a[9] for a in arows})
+    ok &= check("bodies", len(masses), 3, 0)
+    ok &= check("total mass (bodies)", sum(masses), want["total_mass"], 1e-12)
+    for k in range(3):
+        n = sum(1 for a in arows if abs(a[9] - want["mass%d" % k]) <= 1e-12 * want["mass%d" % k])
+        ok &= check("atoms of template %d's mass" % (k + 1), n, want["spheres%d" % k], 0)
+    # LIGGGHTS reports each template's mass and principal moments in its log (7 digits).
+    found = re.findall(r"mass = (\S+),.*?Principal moments of inertia_: (\S+), (\S+), (\S+)", log, re.S)
+    ok &= check("templates in the log", len(found), 3, 0)
+    for k, g in enumerate(found[:3]):
+        ok &= check("template %d mass (log)" % (k + 1), float(g[0]), want["mass%d" % k], 1e-6)
+        for i, v in enumerate(sorted(float(x) for x in g[1:])):
+            ok &= check("template %d moment %d (log)" % (k + 1, i + 1), v, want["moment%d_%d" % (k, i + 1)], 1e-6)
+    L = 3 * R
+    zmin = min(a[4] - a[5] for a in arows)
+    xymax = max(max(abs(a[2]), abs(a[3])) + a[5] for a in arows)
+    vmax = max((a[6] ** 2 + a[7] ** 2 + a[8] ** 2) ** 0.5 for a in arows)
+    print("lowest sphere bottom %.3e R, largest |x|,|y| + r %.4g R (walls at 3 R), fastest atom %.3e (1e-3 v_ref = %.3e)"
+          % (zmin / R, xymax / R, vmax, 1e-3 * v_ref))
+    ok &= zmin > -0.01 * R and xymax < L + 0.01 * R and vmax < 1e-3 * v_ref
+    return ok
+
+
 def liggghts(case, workdir, want):
     exe = need("liggghts")
+    if case == "deposit_multisphere":
+        return liggghts_deposit(workdir, want, exe)
     with open(os.path.join(workdir, "in.clump"), "w") as f:
         f.write(LIGGGHTS_IN)
     rc, out = run([exe, "-in", "in.clump", "-log", "log.liggghts"], workdir, timeout=300)
