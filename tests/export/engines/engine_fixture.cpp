@@ -311,6 +311,7 @@ int main(int argc, char** argv) {
       double mass = 0, radius = 0;
       for (std::size_t k = 0; k < r.particles.size(); ++k) {
         mass += r.particles[k].mass;
+        e.set("mass" + std::to_string(k), r.particles[k].mass);
         moments(e, "moment" + std::to_string(k) + "_", r.particles[k].principal_moments);
         const Mesh w = scaled(ps[k].mesh, 1e-3);
         const Eigen::RowVector3d centroid = mass_properties(w).centroid.transpose();

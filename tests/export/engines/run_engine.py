@@ -100,51 +100,6 @@ print('LS %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%d %%.17g %%.17g %%.
       I[0], I[1], I[2], len(s.surfNodes), b.state.mass, b.state.inertia[0], b.state.inertia[1], b.state.inertia[2], s.nSurfNodes))
 """
 
-# Gravity deposition of level-set grains onto a fixed box floor inside four walls (LS-DEM contact:
-# Ig2_Box_LevelSet_ScGeom, Ig2_Wall_LevelSet_ScGeom, Ig2_LevelSet_LevelSet_ScGeom; linear Cundall-Strack
-# law as in YADE's examples/levelSet/discharge.py). Bounded steps and wall time.
-YADE_LEVELSET_DROP = """
-import time
-GRAINSHAPE_NO_AUTO = True
-exec(open('levelset.py').read())
-R = %(radius).17g   # largest centroid-to-vertex distance of the grains
-half = 3 * R        # half width of the box
-mat = O.materials.append(FrictMat(density=%(rho).17g, frictionAngle=0.5))
-ids = grainshape_add_levelsets(material=mat, place=False, exact=True)
-for n, i in enumerate(ids):   # side by side, staggered, one radius above the floor and above each other
-    O.bodies[i].state.pos = O.bodies[i].state.refPos = Vector3((n - 1) * 1.2 * R, 0.3 * R * (n %% 2), (1.5 + 2.2 * n) * R)
-floor = O.bodies.append(utils.box(center=(0, 0, -R), extents=(half, half, R), fixed=True, material=mat))
-walls = [O.bodies.append(utils.wall(p, a, material=mat)) for (p, a) in (((-half, 0, 0), 0), ((half, 0, 0), 0), ((0, -half, 0), 1), ((0, half, 0), 1))]
-m0 = sum(O.bodies[i].state.mass for i in ids)
-kn = 20 * m0 * 9.81 / (1e-3 * R)   # the weight of all grains squeezes a contact by 0.05 %% of R
-O.engines = [ForceResetter(),
-             InsertionSortCollider([Bo1_LevelSet_Aabb(), Bo1_Box_Aabb(), Bo1_Wall_Aabb()], verletDist=0),
-             InteractionLoop([Ig2_LevelSet_LevelSet_ScGeom(), Ig2_Box_LevelSet_ScGeom(), Ig2_Wall_LevelSet_ScGeom()],
-                             [Ip2_FrictMat_FrictMat_FrictPhys(kn=MatchMaker(algo='val', val=kn), ks=MatchMaker(algo='val', val=0.7 * kn))],
-                             [Law2_ScGeom_FrictPhys_CundallStrack(sphericalBodies=False)]),
-             NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81))]
-mmin = min(O.bodies[i].state.mass for i in ids)
-O.dt = 0.1 * (mmin / kn) ** 0.5
-t0 = time.time()
-steps, chunk, vmax = 0, 1000, 1e9
-v_ref = (2 * 9.81 * (2.2 * len(ids)) * R) ** 0.5   # speed after falling the stack height
-while steps < %(max_steps)d and time.time() - t0 < %(max_seconds)g:
-    O.run(chunk, True)
-    steps += chunk
-    vmax = max(max(O.bodies[i].state.vel.norm(), spin(O.bodies[i].state.angVel) * R) for i in ids)
-    if steps >= 5000 and vmax < 1e-3 * v_ref:
-        break
-print('DROP steps %%d wall %%.1f dt %%.3g vmax %%.6g v_ref %%.6g unbalanced %%.6g' %% (steps, time.time() - t0, O.dt, vmax, v_ref, unbalancedForce()))
-print('MASS %%.17g %%.17g' %% (m0, sum(O.bodies[i].state.mass for i in ids)))
-for i in ids:
-    b = O.bodies[i]
-    pts = [b.state.pos + b.state.ori * p for p in b.shape.surfNodes]
-    print('GRAIN %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g %%.17g' %% (b.state.pos[2],
-          min(p[2] for p in pts), min(min(p[0], p[1]) for p in pts), max(max(p[0], p[1]) for p in pts), half,
-          b.state.mass, b.state.inertia[0], b.state.inertia[1], b.state.inertia[2], b.state.vel.norm(), b.state.angVel.norm()))
-"""
-
-
 # Gravity deposition onto a floor inside four walls, shared by the YADE shapes: each script defines `ids`
 # (the dynamic bodies), `extent(b)` (lowest z and the x/y range of the body's surface points, spheres
 # included by their radius), O.engines and O.dt; this part drops the bodies from a staggered column and
@@ -223,11 +178,36 @@ spin = lambda w: (w[0] ** 2 + w[1] ** 2) ** 0.5
 """
 
 
+# Level sets: LS-DEM contacts (Ig2_Box_LevelSet_ScGeom, Ig2_Wall_LevelSet_ScGeom, Ig2_LevelSet_LevelSet_ScGeom)
+# with the linear Cundall-Strack law, as YADE's examples/levelSet/discharge.py; surface nodes as the
+# lowest points.
+YADE_DEPOSIT_LEVELSET = """
+exec(open('levelset.py').read())
+mat = O.materials.append(FrictMat(density=%(rho).17g, frictionAngle=0.5))
+ids = grainshape_add_levelsets(material=mat, place=False, exact=True)
+O.bodies.append(utils.box(center=(0, 0, -R), extents=(half, half, R), fixed=True, material=mat))
+for (p, a) in (((-half, 0, 0), 0), ((half, 0, 0), 0), ((0, -half, 0), 1), ((0, half, 0), 1)):
+    O.bodies.append(utils.wall(p, a, material=mat))
+def extent(b):
+    pts = [b.state.pos + b.state.ori * p for p in b.shape.surfNodes]
+    return (min(p[2] for p in pts), min(min(p[0], p[1]) for p in pts), max(max(p[0], p[1]) for p in pts))
+kn = 20 * sum(O.bodies[i].state.mass for i in ids) * 9.81 / (1e-3 * R)
+O.engines = [ForceResetter(),
+             InsertionSortCollider([Bo1_LevelSet_Aabb(), Bo1_Box_Aabb(), Bo1_Wall_Aabb()], verletDist=0),
+             InteractionLoop([Ig2_LevelSet_LevelSet_ScGeom(), Ig2_Box_LevelSet_ScGeom(), Ig2_Wall_LevelSet_ScGeom()],
+                             [Ip2_FrictMat_FrictMat_FrictPhys(kn=MatchMaker(algo='val', val=kn), ks=MatchMaker(algo='val', val=0.7 * kn))],
+                             [Law2_ScGeom_FrictPhys_CundallStrack(sphericalBodies=False)]),
+             NewtonIntegrator(damping=0.3, gravity=(0, 0, -9.81))]
+O.dt = 0.1 * (min(O.bodies[i].state.mass for i in ids) / kn) ** 0.5
+"""
+
+
 def yade_deposit(case, workdir, want, exe):
     """Gravity deposition of exported grains (YADE clumps or Polyhedra): at rest within the bounds,
     mass conserved, every grain above the floor and inside the walls, YADE's inertia = the export's."""
     rho = 2650.0
-    body = {"deposit_clumps": YADE_DEPOSIT_CLUMPS, "deposit_polyhedra": YADE_DEPOSIT_POLYHEDRA}[case]
+    body = {"deposit_clumps": YADE_DEPOSIT_CLUMPS, "deposit_polyhedra": YADE_DEPOSIT_POLYHEDRA,
+            "levelset_drop": YADE_DEPOSIT_LEVELSET}[case]
     script = (YADE_DEPOSIT_HEAD + body + YADE_DEPOSIT_RUN) % {"rho": rho, "radius": want["radius"], "max_steps": 300000,
                                                              "max_seconds": 50}
     with open(os.path.join(workdir, "load.py"), "w") as f:
@@ -273,35 +253,7 @@ def deposit_checks(rc, out, want, case):
 def yade_levelset(case, workdir, want, exe):
     rho = 2650.0
     if case == "levelset_drop":
-        with open(os.path.join(workdir, "load.py"), "w") as f:
-            f.write(YADE_LEVELSET_DROP % {"rho": rho, "radius": want["radius"], "max_steps": 200000, "max_seconds": 50}
-                    + "\nimport sys\nsys.stdout.flush()\n")
-        rc, out = run([exe, "-n", "-x", "load.py"], workdir, timeout=300)
-        drop = [l for l in out.splitlines() if l.startswith("DROP ")]
-        mass = parse_values(out, "MASS")
-        grains = parse_values(out, "GRAIN")
-        if rc != 0 or not drop or len(mass) != 1 or len(grains) != int(want["bodies"]):
-            print(out[-4000:])
-            fail("yade exited with %d; the deposition printed no result" % rc)
-        print(drop[0])
-        t = drop[0].split()
-        vmax, v_ref = float(t[8]), float(t[10])
-        R = want["radius"]
-        ok = check("total mass before", mass[0][0], want["total_mass"], 1e-12)
-        ok &= check("total mass after", mass[0][1], want["total_mass"], 1e-12)
-        ok &= vmax < 1e-3 * v_ref
-        print("at rest: max speed %.3e (also angular x R) < 1e-3 x %.3e: %s" % (vmax, v_ref, vmax < 1e-3 * v_ref))
-        for k, g in enumerate(grains):
-            zc, zmin, xymin, xymax, half = g[0:5]
-            # LS-DEM contacts overlap a little: allow 1 %% of R below the floor's top (z = 0).
-            above = zc > 0 and zmin > -0.01 * R
-            inside = xymin > -half - 0.01 * R and xymax < half + 0.01 * R
-            print("grain %d: centroid z %.4g R, lowest node %.3e R, inside |x|,|y| <= %.4g R: above %s, inside %s"
-                  % (k, zc / R, zmin / R, max(-xymin, xymax) / R, above, inside))
-            ok &= above and inside
-            for i, m in enumerate(sorted(g[6:9])):
-                ok &= check("grain %d moment %d" % (k, i + 1), m, want["moment%d_%d" % (k, i + 1)], 1e-12)
-        return ok
+        return yade_deposit(case, workdir, want, exe)
     with open(os.path.join(workdir, "load.py"), "w") as f:
         f.write(YADE_LEVELSET % {"rho": rho} + "\nimport sys\nsys.stdout.flush()\n")
     rc, out = run([exe, "-n", "-x", "load.py"], workdir)
