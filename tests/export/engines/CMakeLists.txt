@@ -20,7 +20,7 @@ set(engine_cases
   yade:clumps_A_disc0 yade:clumps_A_disc100 yade:clumps_B_disc0 yade:clumps_B_disc100
   yade:script_A yade:script_B yade:polyhedra_box yade:polyhedra_torus_hull
   yade:levelset_rock_c10 yade:levelset_rock_c20 yade:levelset_ellipsoid_c20 yade:levelset_sh_c20 yade:levelset_drop
-  yade:deposit_clumps yade:deposit_polyhedra
+  yade:deposit_clumps yade:deposit_polyhedra yade:deposit_potential_particles
   lammps:molecule_A lammps:molecule_B lammps:molecule_B_mm lammps:deposit_molecules
   liggghts:multisphere_A_mc liggghts:multisphere_B_mc liggghts:multisphere_B_exact liggghts:deposit_multisphere
   calculix:c3d4_box calculix:c3d10_box calculix:c3d4_ellipsoid

@@ -279,11 +279,12 @@ int main(int argc, char** argv) {
       e.set("bodies", static_cast<double>(cs.size()));
       e.set("radius", radius);
       e.set("files", static_cast<double>(r.files.size()));
-    } else if (c == "deposit_polyhedra") {
+    } else if (c == "deposit_polyhedra" || c == "deposit_potential_particles") {
       ExportOptions o = si(rho);
       o.input_unit = LengthUnit::Metre; // metre grains: the volumetric law allows a longer time step
       const ParticleSet ps = deposit_grains();
-      const ExportReport r = write_yade_polyhedra(ps, (dir / "polyhedra.txt").string(), o);
+      const ExportReport r = c == "deposit_polyhedra" ? write_yade_polyhedra(ps, (dir / "polyhedra.txt").string(), o)
+                                                      : write_yade_potential_particles(ps, (dir / "pp.py").string(), o);
       double mass = 0, radius = 0;
       for (std::size_t k = 0; k < ps.size(); ++k) {
         const std::string n = std::to_string(k);

@@ -202,21 +202,55 @@ O.dt = 0.1 * (min(O.bodies[i].state.mass for i in ids) / kn) ** 0.5
 """
 
 
+# PotentialParticle (Boon et al. 2013): KnKs contact law as in YADE's PotentialParticles examples; the floor
+# is a fixed PotentialParticle slab (top face at z = 0; no side walls). PotentialParticle contacts cost
+# ~3 ms per step here, so the run is a short deposition (bounded at 12,000 steps, 40 s): the grains land
+# and interact with the floor; rest is not required.
+YADE_DEPOSIT_PP = """
+exec(open('pp.py').read())
+mat = O.materials.append(FrictMat(density=%(rho).17g, frictionAngle=0.5))
+ids = grainshape_add_bodies(material=mat, place=False)
+f = Body()
+t, rr = 0.5 * R, 0.01 * R
+box = Vector3(half, half, t)
+f.shape = PotentialParticle(k=0.0, r=rr, R=10 * half, a=[1, -1, 0, 0, 0, 0], b=[0, 0, 1, -1, 0, 0], c=[0, 0, 0, 0, 1, -1],
+    d=[half - rr, half - rr, half - rr, half - rr, t - rr, t - rr], isBoundary=False, AabbMinMax=True,
+    minAabb=box, maxAabb=box, minAabbRotated=box, maxAabbRotated=box, fixedNormal=False)
+utils._commonBodySetup(f, 8 * half * half * t, Vector3(1, 1, 1), material=mat, pos=Vector3(0, 0, -t), fixed=True)
+O.bodies.append(f)
+def extent(b):
+    # YADE keeps no vertices of a PotentialParticle: the centroid stands for the body (above the floor's
+    # top and between the walls' planes), a weaker check than the surface points of the other shapes.
+    p = b.state.pos
+    return (p[2], min(p[0], p[1]), max(p[0], p[1]))
+Kn = 20 * sum(O.bodies[i].state.mass for i in ids) * 9.81 / (1e-3 * R) / (0.1 * R * R)
+O.engines = [ForceResetter(),
+             InsertionSortCollider([PotentialParticle2AABB()], verletDist=0.01 * R),
+             InteractionLoop([Ig2_PP_PP_ScGeom(twoDimension=False, calContactArea=True, areaStep=5)],
+                             [Ip2_FrictMat_FrictMat_KnKsPhys(kn_i=Kn, ks_i=0.7 * Kn, Knormal=Kn, Kshear=0.7 * Kn, useFaceProperties=False, viscousDamping=0.5)],
+                             [Law2_SCG_KnKsPhys_KnKsLaw(label='law', neverErase=False)]),
+             NewtonIntegrator(damping=0.3, exactAsphericalRot=True, gravity=(0, 0, -9.81))]
+O.dt = 0.1 * (min(O.bodies[i].state.mass for i in ids) / (Kn * 0.1 * R * R)) ** 0.5
+"""
+
+
 def yade_deposit(case, workdir, want, exe):
     """Gravity deposition of exported grains (YADE clumps or Polyhedra): at rest within the bounds,
     mass conserved, every grain above the floor and inside the walls, YADE's inertia = the export's."""
     rho = 2650.0
     body = {"deposit_clumps": YADE_DEPOSIT_CLUMPS, "deposit_polyhedra": YADE_DEPOSIT_POLYHEDRA,
-            "levelset_drop": YADE_DEPOSIT_LEVELSET}[case]
-    script = (YADE_DEPOSIT_HEAD + body + YADE_DEPOSIT_RUN) % {"rho": rho, "radius": want["radius"], "max_steps": 300000,
-                                                             "max_seconds": 50}
+            "levelset_drop": YADE_DEPOSIT_LEVELSET, "deposit_potential_particles": YADE_DEPOSIT_PP}[case]
+    short = case == "deposit_potential_particles"
+    script = (YADE_DEPOSIT_HEAD + body + YADE_DEPOSIT_RUN) % {"rho": rho, "radius": want["radius"],
+                                                             "max_steps": 12000 if short else 300000,
+                                                             "max_seconds": 40 if short else 50}
     with open(os.path.join(workdir, "load.py"), "w") as f:
         f.write(script)
     rc, out = run([exe, "-n", "-x", "load.py"], workdir, timeout=300)
-    return deposit_checks(rc, out, want, case)
+    return deposit_checks(rc, out, want, case, require_rest=not short)
 
 
-def deposit_checks(rc, out, want, case):
+def deposit_checks(rc, out, want, case, require_rest=True):
     drop = [l for l in out.splitlines() if l.startswith("DROP ")]
     mass = parse_values(out, "MASS")
     grains = parse_values(out, "GRAIN")
@@ -230,8 +264,9 @@ def deposit_checks(rc, out, want, case):
     ok = check("total mass before", mass[0][0], want["total_mass"], 1e-12)
     ok &= check("total mass after", mass[0][1], want["total_mass"], 1e-12)
     rest = vmax < 1e-3 * v_ref
-    print("at rest: max speed %.3e (also angular x R) < 1e-3 x %.3e: %s" % (vmax, v_ref, rest))
-    ok &= rest
+    print("at rest: max speed %.3e (also angular x R) < 1e-3 x %.3e: %s%s" % (vmax, v_ref, rest, "" if require_rest else " (not required)"))
+    if require_rest:
+        ok &= rest
     for k, g in enumerate(grains):
         zc, zmin, xymin, xymax, half = g[0:5]
         # Soft contacts overlap a little: allow 1 % of R below the floor (z = 0) and beyond the walls.
