@@ -96,3 +96,8 @@ if(TARGET grainshape::export)
   add_executable(levelset_convergence levelset_convergence.cpp)
   target_link_libraries(levelset_convergence PRIVATE grainshape::export)
 endif()
+if(TARGET grainshape::clump)
+  # Surface fit against mass properties of every clump generator, by sphere count (docs/clump.md).
+  add_executable(clump_pareto clump_pareto.cpp)
+  target_link_libraries(clump_pareto PRIVATE grainshape::clump)
+endif()

@@ -1,5 +1,7 @@
 #include "grainshape/clump/optimised_clump.h"
 
+#include "grainshape/clump/ferellec_mcdowell.h"
+
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
 #include "internal/particle.h"
@@ -57,6 +59,7 @@ public:
   /// Σ d dᵀ (d = voxel − particle centroid, voxel units) as xx, yy, zz, xy, xz, yz.
   struct State {
     long symdiff = 0, covered = 0;
+    long outside = 0; ///< covered voxels outside the particle (the uncovered ones are symdiff − outside)
     double m[6] = {0, 0, 0, 0, 0, 0};
     double s1[3] = {0, 0, 0}; ///< first moments Σ d
   };
@@ -81,6 +84,7 @@ private:
   }
   void tally(State& t, std::size_t s, int i, int j, int k, int sign) const {
     t.symdiff += g_.inside[s] ? -sign : sign;
+    t.outside += g_.inside[s] ? 0 : sign;
     t.covered += sign;
     const double x = i - c_.x(), y = j - c_.y(), z = k - c_.z();
     t.m[0] += sign * x * x, t.m[1] += sign * y * y, t.m[2] += sign * z * z;
@@ -149,22 +153,78 @@ Target target_of(const internal::VoxelGrid& g) {
 /// strict that it costs shape (femur, 10 spheres: symmetric difference 0.31 vs 0.24). The symmetric
 /// difference alone leaves a cube's corners empty (−4.9% volume, −10.6% moments with 10 spheres); the
 /// global terms pull mass there.
-double objective(const Coverage::State& s, const Target& t) {
+/// Volume error, worst principal-moment error and centroid offset / r_g of the clump on the voxels.
+struct MassErrors {
+  double volume = 0, moments = 0, centroid = 0;
+};
+MassErrors mass_errors(const Coverage::State& s, const Target& t) {
   const double n = static_cast<double>(t.inside);
   const double covered = std::max(1.0, static_cast<double>(s.covered));
   const Eigen::Vector3d mean = Eigen::Vector3d(s.s1[0], s.s1[1], s.s1[2]) / covered;
   const Eigen::Matrix3d M = second_moments(s.m) - covered * mean * mean.transpose();
-  const double moment = ((principal_moments_of(M) - t.moments).cwiseQuotient(t.moments)).cwiseAbs().maxCoeff();
-  return s.symdiff / n + std::abs(s.covered - n) / n + moment + mean.norm() / t.gyration;
+  return {std::abs(s.covered - n) / n, ((principal_moments_of(M) - t.moments).cwiseQuotient(t.moments)).cwiseAbs().maxCoeff(),
+          mean.norm() / t.gyration};
+}
+
+/// The surface refinement's tolerances of the penalty (the mass-first objective has no penalty).
+struct Tolerances {
+  double volume = 0, moments = 0;
+};
+
+double objective(const Coverage::State& s, const Target& t, const ClumpObjectiveWeights& w, const Tolerances& tol = {}) {
+  const double n = static_cast<double>(t.inside);
+  const MassErrors e = mass_errors(s, t);
+  const double volume_tolerance = tol.volume, moment_tolerance = tol.moments;
+  const double outside = static_cast<double>(s.outside) / n;
+  const double symdiff = static_cast<double>(s.symdiff) / n;
+  return w.symmetric_difference * symdiff + w.outside * outside + w.uncovered * (symdiff - outside) + w.volume * e.volume +
+         w.moments * e.moments + w.centroid * e.centroid +
+         w.mass_penalty * (std::max(0.0, e.volume - volume_tolerance) + std::max(0.0, e.moments - moment_tolerance));
+}
+
+/// Limits on the spheres, in voxel units of the grid the descent runs on.
+struct SphereLimits {
+  double min_radius = 0.5;
+  double max_overlap = 0; ///< ≤ 0: no limit
+  bool one_sided_moves = false; ///< also try moving one side of a sphere (12 more moves per sphere)
+  Tolerances tolerances;        ///< of the objective's mass penalty
+};
+
+/// The deepest overlap r_b + r_j − |c_b − c_j| of ball b (as `trial`) with the other balls.
+double worst_overlap(const std::vector<Ball>& balls, std::size_t b, const Ball& trial) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < balls.size(); ++j)
+    if (j != b) worst = std::max(worst, trial.r + balls[j].r - (trial.c - balls[j].c).norm());
+  return worst;
 }
 
 /// Coordinate descent: per sphere, try ± steps of the radius and of each centre coordinate; halve a
 /// sphere's step when nothing helps, until it is below min_step voxels.
 double descend(const internal::VoxelGrid& g, const Target& t, std::vector<Ball>& balls, double min_step, int max_sweeps,
-             bool coarse_start) {
+               bool coarse_start, const ClumpObjectiveWeights& w, const SphereLimits& lim) {
+  const int moves = lim.one_sided_moves ? 20 : 8;
+  for (Ball& b : balls) b.r = std::max(b.r, lim.min_radius);
+  if (lim.max_overlap > 0) {
+    // Make the start feasible: shrink both spheres of a pair that overlaps too deeply by half the excess
+    // each (shrinking creates no new excess); a sphere at the minimum radius is not shrunk further.
+    for (int pass = 0; pass < 100; ++pass) {
+      bool changed = false;
+      for (std::size_t i = 0; i < balls.size(); ++i)
+        for (std::size_t j = i + 1; j < balls.size(); ++j) {
+          const double excess = balls[i].r + balls[j].r - (balls[i].c - balls[j].c).norm() - lim.max_overlap;
+          if (excess <= 1e-9) continue;
+          const double ri = std::max(lim.min_radius, balls[i].r - 0.5 * excess);
+          const double rj = std::max(lim.min_radius, balls[j].r - (excess - (balls[i].r - ri)));
+          changed = changed || ri != balls[i].r || rj != balls[j].r;
+          balls[i].r = ri;
+          balls[j].r = rj;
+        }
+      if (!changed) break;
+    }
+  }
   Coverage cov(g, t.centroid);
   for (const Ball& b : balls) cov.add(b, +1);
-  double f = objective(cov.state(), t);
+  double f = objective(cov.state(), t, w, lim.tolerances);
   std::vector<double> step(balls.size());
   for (std::size_t b = 0; b < balls.size(); ++b) step[b] = coarse_start ? std::max(1.0, 0.25 * balls[b].r) : 1.0;
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
@@ -175,18 +235,30 @@ double descend(const internal::VoxelGrid& g, const Target& t, std::vector<Ball>&
       const Ball cur = balls[b];
       Ball best = cur;
       double best_f = f;
-      for (int move = 0; move < 8; ++move) {
+      const double cur_overlap = lim.max_overlap > 0 ? worst_overlap(balls, b, cur) : 0;
+      for (int move = 0; move < moves; ++move) {
         Ball trial = cur;
         const double d = (move % 2 ? -1 : 1) * step[b];
-        if (move < 2)
-          trial.r = std::max(0.5, cur.r + d);
-        else
+        if (move < 2) {
+          trial.r = std::max(lim.min_radius, cur.r + d);
+        } else if (move < 8) {
           trial.c(move / 2 - 1) += d;
+        } else {
+          // One side of the sphere moves by d along an axis, the opposite side stays: centre d/2, radius
+          // ±d/2 (a single-coordinate step cannot do this without first making things worse).
+          const int a = (move - 8) / 4, side = ((move - 8) / 2) % 2 ? -1 : 1;
+          trial.c(a) += side * 0.5 * std::abs(d);
+          trial.r = std::max(lim.min_radius, cur.r + 0.5 * d);
+        }
         // Balls must stay inside the sample grid: beyond it protrusion would not be counted.
         bool fits = true;
         for (int a = 0; a < 3; ++a) fits = fits && trial.c(a) - trial.r >= 0 && trial.c(a) + trial.r <= g.n[a] - 1;
         if (!fits) continue;
-        const double tf = objective(cov.change(cur, trial), t);
+        if (lim.max_overlap > 0) {
+          const double o = worst_overlap(balls, b, trial);
+          if (o > lim.max_overlap && o >= cur_overlap) continue;
+        }
+        const double tf = objective(cov.change(cur, trial), t, w, lim.tolerances);
         if (tf < best_f - 1e-12) {
           best_f = tf;
           best = trial;
@@ -215,7 +287,7 @@ struct Candidate {
 /// ½ voxel, the distance to the surface) plus a lattice of ~4000 inside voxels, so that particles whose
 /// EDT has few local maxima (a cube has one) still offer off-centre candidates; then lazy greedy maximal
 /// coverage of the inside voxels (gains only shrink as voxels get covered).
-std::vector<Ball> greedy_balls(const internal::VoxelGrid& g, int spheres) {
+std::vector<Candidate> candidates(const internal::VoxelGrid& g) {
   const std::vector<double> D = internal::squared_edt(g);
   std::vector<Candidate> cand;
   for (int k = 1; k + 1 < g.n[2]; ++k)
@@ -245,6 +317,11 @@ std::vector<Ball> greedy_balls(const internal::VoxelGrid& g, int spheres) {
         }
   }
   if (cand.empty()) throw InvalidInputError("optimised clump: no voxel inside the particle; raise resolution");
+  return cand;
+}
+
+std::vector<Ball> greedy_balls(const internal::VoxelGrid& g, int spheres) {
+  const std::vector<Candidate> cand = candidates(g);
   std::vector<std::uint8_t> covered(g.size(), 0);
   const Coverage cov(g, Eigen::Vector3d::Zero());
   auto gain = [&](const Candidate& c) {
@@ -331,6 +408,47 @@ std::vector<Ball> kmeans_balls(const internal::VoxelGrid& g, int spheres, std::u
   return balls;
 }
 
+/// Relocation rounds after a descent: the sphere whose removal raises the objective least is moved to the
+/// candidate (medial or lattice inside voxel, radius its EDT) that covers the most particle voxels no
+/// other sphere covers, and all spheres are descended again; kept when the objective falls, otherwise the
+/// rounds stop. Coordinate descent alone cannot carry a sphere across the particle to an uncovered lobe.
+double relocate(const internal::VoxelGrid& g, const Target& t, std::vector<Ball>& balls, double f, int rounds,
+                double min_step, int max_sweeps, const ClumpObjectiveWeights& w, const SphereLimits& lim) {
+  if (rounds <= 0 || balls.size() < 2) return f;
+  const std::vector<Candidate> cand = candidates(g);
+  for (int round = 0; round < rounds; ++round) {
+    Coverage cov(g, t.centroid);
+    for (const Ball& b : balls) cov.add(b, +1);
+    std::size_t worst = 0;
+    double worst_f = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b < balls.size(); ++b) {
+      cov.add(balls[b], -1);
+      const double fb = objective(cov.state(), t, w, lim.tolerances);
+      cov.add(balls[b], +1);
+      if (fb < worst_f) worst_f = fb, worst = b;
+    }
+    cov.add(balls[worst], -1);
+    const std::vector<int>& count = cov.counts();
+    long best_gain = 0;
+    const Candidate* pick = nullptr;
+    for (const Candidate& c : cand) {
+      if (c.r < lim.min_radius) continue;
+      long gain = 0;
+      cov.for_each_voxel({Eigen::Vector3d(c.i, c.j, c.k), c.r},
+                         [&](std::size_t s, int, int, int) { gain += g.inside[s] && count[s] == 0; });
+      if (gain > best_gain) best_gain = gain, pick = &c;
+    }
+    if (pick == nullptr) break;
+    std::vector<Ball> trial = balls;
+    trial[worst] = {Eigen::Vector3d(pick->i, pick->j, pick->k), pick->r};
+    const double ft = descend(g, t, trial, min_step, max_sweeps, false, w, lim);
+    if (!(ft < f - 1e-12)) break;
+    balls = std::move(trial);
+    f = ft;
+  }
+  return f;
+}
+
 internal::VoxelGrid sample_grid(const Mesh& mesh, int resolution) {
   const Eigen::Vector3d ext = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).transpose();
   // Room for protrusion: 1/8 of the longest edge on every side.
@@ -362,6 +480,18 @@ void require_resolved(const internal::VoxelGrid& g, double volume, int resolutio
 Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   if (o.spheres < 1 || o.resolution < 8 || o.max_sweeps < 0 || o.restarts < 0)
     throw InvalidInputError("optimised clump: need spheres >= 1, resolution >= 8, max_sweeps >= 0, restarts >= 0");
+  const ClumpObjectiveWeights& w = o.weights;
+  for (double x : {w.symmetric_difference, w.outside, w.uncovered, w.volume, w.moments, w.centroid, w.mass_penalty,
+                   w.mass_tolerance})
+    if (!(std::isfinite(x) && x >= 0))
+      throw InvalidInputError("optimised clump: objective weights must be finite and >= 0");
+  if (!(w.symmetric_difference + w.outside + w.uncovered + w.volume + w.moments + w.centroid > 0))
+    throw InvalidInputError("optimised clump: at least one objective weight must be > 0");
+  if (!(std::isfinite(o.min_radius_fraction) && o.min_radius_fraction >= 0 && o.min_radius_fraction < 0.5))
+    throw InvalidInputError("optimised clump: min_radius_fraction must be in [0, 0.5)");
+  if (o.relocations < 0) throw InvalidInputError("optimised clump: relocations must be >= 0");
+  if (!(std::isfinite(o.max_overlap_fraction) && o.max_overlap_fraction >= 0))
+    throw InvalidInputError("optimised clump: max_overlap_fraction must be finite and >= 0");
   internal::require_outward_solid(mesh, "optimised clump");
   // Coarse to fine: greedy placement and the large steps on a half-resolution grid (1/8 of the voxels),
   // then steps of a fine voxel and below on the full grid.
@@ -372,23 +502,63 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   const double volume = signed_volume(mesh);
   require_resolved(fine, volume, o.resolution, false);
   if (two_level) require_resolved(coarse, volume, o.resolution, true);
+  const double d_eq = std::cbrt(6 * volume / std::numbers::pi);
+  auto limits = [&](const internal::VoxelGrid& g, bool refine) {
+    return SphereLimits{std::max(0.5, o.min_radius_fraction * d_eq / g.h), o.max_overlap_fraction * d_eq / g.h,
+                        refine && o.one_sided_moves};
+  };
+  // The starts and their descent use the mass-first objective (the generator before the surface-fit
+  // options); the surface refinement then descends from its result with `weights`, so the surface fit
+  // starts where the mass properties are already matched and the penalty keeps them there.
+  const ClumpObjectiveWeights base{1, 0, 0, 1, 1, 1, 0, 0};
   std::vector<Ball> balls = greedy_balls(first, o.spheres);
   if (o.optimise) {
     const Target t1 = target_of(first);
     // Several starts, each descended on the coarse grid; the lowest objective goes on to the fine grid
     // (ties keep the earlier start, so the result does not depend on timing or threads).
     const double coarse_min_step = two_level ? 0.5 : 0.25;
-    double best = descend(first, t1, balls, coarse_min_step, o.max_sweeps, true);
+    double best = descend(first, t1, balls, coarse_min_step, o.max_sweeps, true, base, limits(first, false));
     for (int r = 0; r < o.restarts; ++r) {
       std::vector<Ball> km = kmeans_balls(first, o.spheres, o.seed + static_cast<std::uint64_t>(r));
-      const double f = descend(first, t1, km, coarse_min_step, o.max_sweeps, true);
+      const double f = descend(first, t1, km, coarse_min_step, o.max_sweeps, true, base, limits(first, false));
       if (f < best) best = f, balls = std::move(km);
+    }
+    if (o.surface_start) {
+      // Ferellec & McDowell 2010: spheres grown from surface vertices fit the surface closely but are
+      // inscribed (volume and moments low); the descent trades some of that fit for the mass properties.
+      FerellecMcDowellOptions fo;
+      fo.max_spheres = o.spheres;
+      const Clump fm = ferellec_mcdowell_clump(mesh, fo);
+      std::vector<Ball> sb;
+      const Eigen::Vector3d origin = first.centre(0, 0, 0);
+      for (Eigen::Index k = 0; k < fm.size(); ++k) {
+        Ball b{(fm.centres.row(k).transpose() - origin) / first.h, fm.radii(k) / first.h};
+        bool fits = true;
+        for (int a = 0; a < 3; ++a) fits = fits && b.c(a) - b.r >= 0 && b.c(a) + b.r <= first.n[a] - 1;
+        if (fits) sb.push_back(b);
+      }
+      if (!sb.empty()) {
+        const double f = descend(first, t1, sb, coarse_min_step, o.max_sweeps, false, base, limits(first, false));
+        if (f < best) best = f, balls = std::move(sb);
+      }
     }
     if (two_level) {
       const double s = coarse.h / fine.h;
       const Eigen::Vector3d shift = (coarse.centre(0, 0, 0) - fine.centre(0, 0, 0)) / fine.h;
       for (Ball& b : balls) b = {shift + s * b.c, s * b.r};
-      descend(fine, target_of(fine), balls, 0.25, o.max_sweeps, false);
+      descend(fine, target_of(fine), balls, 0.25, o.max_sweeps, false, base, limits(fine, false));
+    }
+    if (o.surface_refinement) {
+      // Neither e_V nor e_I may grow beyond the larger of the mass-first clump's value and mass_tolerance
+      // (penalty): the refinement improves the surface without giving up mass properties.
+      const Target tf = target_of(fine);
+      Coverage cov(fine, tf.centroid);
+      for (const Ball& b : balls) cov.add(b, +1);
+      const MassErrors e0 = mass_errors(cov.state(), tf);
+      SphereLimits lr = limits(fine, true);
+      lr.tolerances = {std::max(w.mass_tolerance, e0.volume), std::max(w.mass_tolerance, e0.moments)};
+      const double f = descend(fine, tf, balls, 0.25, o.max_sweeps, false, w, lr);
+      relocate(fine, tf, balls, f, o.relocations, 0.25, o.max_sweeps, w, lr);
     }
   }
   const internal::VoxelGrid& g = fine;
@@ -398,7 +568,12 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   clump.method = "optimised";
   std::ostringstream ps;
   ps << "spheres=" << o.spheres << " resolution=" << o.resolution << " max_sweeps=" << o.max_sweeps
-     << " optimise=" << (o.optimise ? 1 : 0) << " restarts=" << o.restarts << " seed=" << o.seed;
+     << " optimise=" << (o.optimise ? 1 : 0) << " restarts=" << o.restarts << " seed=" << o.seed
+     << " surface_start=" << (o.surface_start ? 1 : 0) << " surface_refinement=" << (o.surface_refinement ? 1 : 0)
+     << " one_sided_moves=" << (o.one_sided_moves ? 1 : 0) << " relocations=" << o.relocations << " weights=" << w.symmetric_difference << ',' << w.outside << ','
+     << w.uncovered << ',' << w.volume << ',' << w.moments << ',' << w.centroid << ',' << w.mass_penalty << ','
+     << w.mass_tolerance << " min_radius_fraction="
+     << o.min_radius_fraction << " max_overlap_fraction=" << o.max_overlap_fraction;
   clump.parameters = ps.str();
   for (const Ball& b : balls) clump.add(g.centre(0, 0, 0) + h * b.c, h * b.r);
   if (clump.size() == 0) throw InvalidInputError("optimised clump: no sphere generated");

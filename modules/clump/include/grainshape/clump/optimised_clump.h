@@ -19,6 +19,30 @@
 
 namespace grainshape {
 
+/// Weights of the descent's objective (dimensionless; each term is dimensionless, docs/clump.md):
+///   symmetric_difference · (V_out + V_unc)/V + outside · V_out/V + uncovered · V_unc/V
+///   + volume · e_V + moments · e_I + centroid · |x̄_c − x̄|/r_g
+///   + mass_penalty · (max(0, e_V − τ_V) + max(0, e_I − τ_I)),
+/// e_V = |V_c − V|/V, e_I = max_i |I_c,i − I_i|/I_i (principal moments about each body's own centroid),
+/// V_out the clump outside the particle (protrusion), V_unc the particle not covered, r_g the particle's
+/// radius of gyration, all counted on the sample voxels. These weights drive the surface refinement; there
+/// τ_V and τ_I are the larger of mass_tolerance and the mass-first clump's own e_V and e_I, so the surface
+/// fit (10 times the mass terms by default) cannot buy a volume or moment error beyond what the mass-first
+/// objective reached (or mass_tolerance). `outside`/`uncovered` weigh one side of the surface error more.
+struct ClumpObjectiveWeights {
+  double symmetric_difference = 10;
+  double outside = 0;
+  double uncovered = 0;
+  double volume = 1;
+  double moments = 1;
+  double centroid = 1;
+  double mass_penalty = 100;
+  double mass_tolerance = 0.0075;
+};
+
+/// The generator's options. The starts and their descent use the mass-first objective {1, 0, 0, 1, 1, 1, 0, 0}; then (surface_refinement, default) the clump is descended again on the fine grid with
+/// `weights`. `surface_refinement = false` is the generator before the surface-fit options (with
+/// surface_start false, min_radius_fraction 0, max_overlap_fraction 0, as by default).
 struct OptimisedClumpOptions {
   int spheres = 10;      ///< number of spheres
   int resolution = 96;   ///< voxels along the longest bounding-box edge of the objective's sample grid
@@ -26,6 +50,29 @@ struct OptimisedClumpOptions {
   bool optimise = true;  ///< false = the greedy inscribed spheres only
   int restarts = 1;      ///< k-means starts tried besides the greedy one (seeds seed, seed+1, …); 0 = greedy only
   std::uint64_t seed = 1; ///< k-means++ seeding (std::mt19937_64)
+  ClumpObjectiveWeights weights; ///< the surface refinement's objective (surface fit against mass properties)
+  /// After the mass-first descent, descend again on the fine grid with `weights` (and one-sided moves).
+  bool surface_refinement = true;
+  /// Also start from the Ferellec–McDowell clump of the same sphere count (spheres touching the surface
+  /// at vertices: a close surface fit) and let the descent correct its mass properties; the start with
+  /// the lowest objective wins (it seldom does: Ferellec–McDowell's inscribed spheres are far from the
+  /// particle's volume). false (default) = the greedy and k-means starts only.
+  bool surface_start = false;
+  /// Relocation rounds in the surface refinement: the least useful sphere is moved to the
+  /// inside spot that covers the most uncovered particle voxels and everything is descended again, while
+  /// the objective falls (0 = none, the generator before this option).
+  int relocations = 0;
+  /// The surface refinement also tries moving one side of a sphere (centre ±d/2 with radius ±d/2 along
+  /// each axis) besides the single-coordinate steps.
+  bool one_sided_moves = true;
+  /// Smallest sphere radius as a fraction of d_eq = (6V/π)^(1/3) (dimensionless; 0 = one voxel/2). Moves
+  /// below it are refused; a start's smaller spheres are grown to it first.
+  double min_radius_fraction = 0;
+  /// Largest overlap depth r_i + r_j − |c_i − c_j| of any two spheres as a fraction of d_eq (0 = no
+  /// limit). Each start is made feasible by shrinking the spheres of too-deep pairs, and descent moves that
+  /// would exceed it are refused, so every pair of the result meets it (on the sample grid; in length units
+  /// within a voxel's rounding) unless spheres at min_radius_fraction prevent it.
+  double max_overlap_fraction = 0;
 };
 
 /// Deterministic: the only randomness is k-means++ from `seed`; ties are broken by voxel index and by
