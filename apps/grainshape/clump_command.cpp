@@ -52,6 +52,15 @@ CLI::App* add_clump_command(CLI::App& app, ClumpCommandOptions& o) {
   c->add_option("--restarts", o.restarts, "optimised: k-means starts tried besides the greedy one (default 1; 0 = greedy only)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--kmeans-seed", o.kmeans_seed, "optimised: seed of the k-means++ start (default 1)");
+  c->add_flag("--mass-first", o.mass_first, "optimised: skip the surface refinement (the generator before it)");
+  c->add_option("--surface-weight", o.surface_weight,
+                "optimised: weight of the symmetric difference against the mass terms in the surface refinement (default 10)")
+      ->check(finite_range(0, 1e6));
+  c->add_option("--min-radius", o.min_radius, "optimised: smallest sphere radius as a fraction of d_eq (default 0)")
+      ->check(finite_range(0, 0.5, false, true));
+  c->add_option("--max-overlap", o.max_overlap,
+                "optimised: largest overlap depth of two spheres as a fraction of d_eq (default 0 = no limit)")
+      ->check(finite_range(0, 1e6));
   c->add_option("--out", o.out_path, "Write the clump as x,y,z,r CSV");
   c->add_option("--surface", o.surface_path, "Write the clump's watertight surface (format from the extension)");
   c->add_option("--json", o.json_path, "Write the JSON report to this file instead of stdout");
@@ -101,6 +110,10 @@ int run_clump(const ClumpCommandOptions& o) {
     go.optimised.resolution = o.resolution;
     go.optimised.restarts = o.restarts;
     go.optimised.seed = o.kmeans_seed;
+    go.optimised.surface_refinement = !o.mass_first;
+    go.optimised.weights.symmetric_difference = o.surface_weight;
+    go.optimised.min_radius_fraction = o.min_radius;
+    go.optimised.max_overlap_fraction = o.max_overlap;
     const Clump clump = generate_clump(mesh, *method, go);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const UnionProperties u = union_properties(clump);
