@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
         const ClumpQuality q = clump_quality(c, m);
         const double worst = q.moment_errors.cwiseAbs().maxCoeff();
         std::printf("%s,%s,%d,%d,%.3f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", name.c_str(), method.c_str(), n,
-                    static_cast<int>(c.size()), seconds, q.volume_error, worst, std::max(std::abs(q.volume_error), worst),
-                    q.symmetric_difference, q.volume_outside / q.particle_volume, q.volume_uncovered / q.particle_volume,
+                    static_cast<int>(c.size()), seconds, q.volume_error, worst,
+                    std::max(std::abs(q.volume_error), worst), q.symmetric_difference,
+                    q.volume_outside / q.particle_volume, q.volume_uncovered / q.particle_volume,
                     q.hausdorff / q.equivalent_diameter);
         std::fflush(stdout);
       }

@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
       const double h = g.spacing;
       double moment_err = 0;
       for (int a = 0; a < 3; ++a)
-        moment_err = std::max(moment_err, std::abs(p.inertia(a, a) - mp.principal_moments(a)) / mp.principal_moments(a));
+        moment_err =
+            std::max(moment_err, std::abs(p.inertia(a, a) - mp.principal_moments(a)) / mp.principal_moments(a));
       std::printf("%s,%g,%.6g,%zu,%lld,%.4f,%.6e,%.6e,%.6e,%.6e\n", name.c_str(), c, h / d_eq, g.values.size(),
                   static_cast<long long>(g.winding_queries), seconds, (p.volume - mp.volume) / mp.volume,
                   p.centroid.norm() / h, (p.centroid - Eigen::Vector3d::Constant(h / 2)).norm() / h, moment_err);

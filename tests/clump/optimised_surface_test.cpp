@@ -16,7 +16,9 @@ using namespace grainshape;
 
 namespace {
 
-double mass_error(const ClumpQuality& q) { return std::max(std::abs(q.volume_error), q.moment_errors.cwiseAbs().maxCoeff()); }
+double mass_error(const ClumpQuality& q) {
+  return std::max(std::abs(q.volume_error), q.moment_errors.cwiseAbs().maxCoeff());
+}
 
 double d_eq(const Mesh& m) { return std::cbrt(6 * mass_properties(m).volume / std::numbers::pi); }
 
@@ -51,7 +53,8 @@ TEST_CASE("optimised clump: the surface refinement fits the surface better and k
   CHECK(d1.radii == d2.radii);
 }
 
-TEST_CASE("optimised clump: one-sided weights move the surface error to the other side", "[clump][optimised][surface]") {
+TEST_CASE("optimised clump: one-sided weights move the surface error to the other side",
+          "[clump][optimised][surface]") {
   const Mesh m = ellipsoid(3, 2, 1, 4);
   OptimisedClumpOptions o;
   o.spheres = 15;
@@ -90,7 +93,8 @@ TEST_CASE("optimised clump: minimum radius and maximum overlap depth relative to
   double free_worst = -1e300;
   for (Eigen::Index i = 0; i < free.size(); ++i)
     for (Eigen::Index j = i + 1; j < free.size(); ++j)
-      free_worst = std::max(free_worst, free.radii(i) + free.radii(j) - (free.centres.row(i) - free.centres.row(j)).norm());
+      free_worst =
+          std::max(free_worst, free.radii(i) + free.radii(j) - (free.centres.row(i) - free.centres.row(j)).norm());
   CHECK(free_worst > 0.15 * d);
 }
 

@@ -51,7 +51,8 @@ TEST_CASE("yade_levelset_grid_properties: YADE's voxel rule on a cube, counted b
   REQUIRE_THROWS_AS(yade_levelset_grid_properties(empty), InvalidInputError);
 }
 
-TEST_CASE("write_yade_levelset: principal frame, mesh mass properties, grid file round trip", "[export][yade][levelset]") {
+TEST_CASE("write_yade_levelset: principal frame, mesh mass properties, grid file round trip",
+          "[export][yade][levelset]") {
   const std::string dir = test::scratch("yade_levelset");
   ExportOptions eo = test::si(2650);
   eo.input_unit = LengthUnit::Millimetre;
@@ -85,7 +86,8 @@ TEST_CASE("write_yade_levelset: principal frame, mesh mass properties, grid file
   // order 3, 2, 1 — the longest axis has the smallest moment), at its centroid: φ(0) = −0.5 mm.
   CHECK_THAT(interpolate(g.grid, Eigen::Vector3d::Zero()), WithinAbs(-0.5e-3, 1e-12));
   const double thickness_x = 1.5e-3; // half of the 3 mm side along the smallest-moment axis
-  CHECK_THAT(interpolate(g.grid, Eigen::Vector3d(thickness_x + g.grid.spacing, 0, 0)), WithinAbs(g.grid.spacing, 1e-12));
+  CHECK_THAT(interpolate(g.grid, Eigen::Vector3d(thickness_x + g.grid.spacing, 0, 0)),
+             WithinAbs(g.grid.spacing, 1e-12));
   CHECK((g.pose.rotation - r.particles[0].pose.rotation).norm() < 1e-15);
   CHECK(g.mass == r.particles[0].mass);
   CHECK(g.principal_moments == r.particles[0].principal_moments);
@@ -138,17 +140,14 @@ TEST_CASE("write_yade_levelset: surface node counts, warnings and bad input", "[
   REQUIRE_THROWS_AS(write_yade_levelset({test::particle(open)}, dir + "/x.py", eo, lo), TopologyError);
   ExportOptions no_density = eo;
   no_density.density = std::nan("");
-  REQUIRE_THROWS_AS(write_yade_levelset({test::particle(box(1, 1, 1))}, dir + "/x.py", no_density, lo), InvalidInputError);
+  REQUIRE_THROWS_AS(write_yade_levelset({test::particle(box(1, 1, 1))}, dir + "/x.py", no_density, lo),
+                    InvalidInputError);
   // A damaged grid file: IOError naming it.
   write_yade_levelset({test::particle(box(1, 1, 1))}, dir + "/ok.py", eo, lo);
   std::string text = test::slurp(dir + "/ok.lsgrid");
   text.replace(text.find("end\n"), 4, "");
-  {
-    std::ofstream(dir + "/cut.lsgrid") << text;
-  }
+  { std::ofstream(dir + "/cut.lsgrid") << text; }
   REQUIRE_THROWS_AS(read_yade_levelset(dir + "/cut.py"), IOError);
-  {
-    std::ofstream(dir + "/junk.lsgrid") << "grain g\nsize 2 2\n";
-  }
+  { std::ofstream(dir + "/junk.lsgrid") << "grain g\nsize 2 2\n"; }
   REQUIRE_THROWS_AS(read_yade_levelset(dir + "/junk.py"), IOError);
 }

@@ -162,7 +162,8 @@ MassErrors mass_errors(const Coverage::State& s, const Target& t) {
   const double covered = std::max(1.0, static_cast<double>(s.covered));
   const Eigen::Vector3d mean = Eigen::Vector3d(s.s1[0], s.s1[1], s.s1[2]) / covered;
   const Eigen::Matrix3d M = second_moments(s.m) - covered * mean * mean.transpose();
-  return {std::abs(s.covered - n) / n, ((principal_moments_of(M) - t.moments).cwiseQuotient(t.moments)).cwiseAbs().maxCoeff(),
+  return {std::abs(s.covered - n) / n,
+          ((principal_moments_of(M) - t.moments).cwiseQuotient(t.moments)).cwiseAbs().maxCoeff(),
           mean.norm() / t.gyration};
 }
 
@@ -171,21 +172,22 @@ struct Tolerances {
   double volume = 0, moments = 0;
 };
 
-double objective(const Coverage::State& s, const Target& t, const ClumpObjectiveWeights& w, const Tolerances& tol = {}) {
+double objective(const Coverage::State& s, const Target& t, const ClumpObjectiveWeights& w,
+                 const Tolerances& tol = {}) {
   const double n = static_cast<double>(t.inside);
   const MassErrors e = mass_errors(s, t);
   const double volume_tolerance = tol.volume, moment_tolerance = tol.moments;
   const double outside = static_cast<double>(s.outside) / n;
   const double symdiff = static_cast<double>(s.symdiff) / n;
-  return w.symmetric_difference * symdiff + w.outside * outside + w.uncovered * (symdiff - outside) + w.volume * e.volume +
-         w.moments * e.moments + w.centroid * e.centroid +
+  return w.symmetric_difference * symdiff + w.outside * outside + w.uncovered * (symdiff - outside) +
+         w.volume * e.volume + w.moments * e.moments + w.centroid * e.centroid +
          w.mass_penalty * (std::max(0.0, e.volume - volume_tolerance) + std::max(0.0, e.moments - moment_tolerance));
 }
 
 /// Limits on the spheres, in voxel units of the grid the descent runs on.
 struct SphereLimits {
   double min_radius = 0.5;
-  double max_overlap = 0; ///< ≤ 0: no limit
+  double max_overlap = 0;       ///< ≤ 0: no limit
   bool one_sided_moves = false; ///< also try moving one side of a sphere (12 more moves per sphere)
   Tolerances tolerances;        ///< of the objective's mass penalty
 };
@@ -570,10 +572,10 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   ps << "spheres=" << o.spheres << " resolution=" << o.resolution << " max_sweeps=" << o.max_sweeps
      << " optimise=" << (o.optimise ? 1 : 0) << " restarts=" << o.restarts << " seed=" << o.seed
      << " surface_start=" << (o.surface_start ? 1 : 0) << " surface_refinement=" << (o.surface_refinement ? 1 : 0)
-     << " one_sided_moves=" << (o.one_sided_moves ? 1 : 0) << " relocations=" << o.relocations << " weights=" << w.symmetric_difference << ',' << w.outside << ','
-     << w.uncovered << ',' << w.volume << ',' << w.moments << ',' << w.centroid << ',' << w.mass_penalty << ','
-     << w.mass_tolerance << " min_radius_fraction="
-     << o.min_radius_fraction << " max_overlap_fraction=" << o.max_overlap_fraction;
+     << " one_sided_moves=" << (o.one_sided_moves ? 1 : 0) << " relocations=" << o.relocations
+     << " weights=" << w.symmetric_difference << ',' << w.outside << ',' << w.uncovered << ',' << w.volume << ','
+     << w.moments << ',' << w.centroid << ',' << w.mass_penalty << ',' << w.mass_tolerance
+     << " min_radius_fraction=" << o.min_radius_fraction << " max_overlap_fraction=" << o.max_overlap_fraction;
   clump.parameters = ps.str();
   for (const Ball& b : balls) clump.add(g.centre(0, 0, 0) + h * b.c, h * b.r);
   if (clump.size() == 0) throw InvalidInputError("optimised clump: no sphere generated");

@@ -117,8 +117,8 @@ SignedDistanceGrid signed_distance_grid(const Mesh& mesh, const SignedDistanceGr
     const double cells = std::ceil((hi(a) - lo(a)) / h) + 2.0 * options.padding;
     points *= cells + 1;
     if (!(points <= static_cast<double>(options.max_points)))
-      throw InvalidInputError("signed_distance_grid: spacing " + std::to_string(h) + " needs more than max_points = " +
-                              std::to_string(options.max_points) + " grid points");
+      throw InvalidInputError("signed_distance_grid: spacing " + std::to_string(h) +
+                              " needs more than max_points = " + std::to_string(options.max_points) + " grid points");
     g.size[a] = static_cast<int>(cells) + 1;
     g.origin(a) = 0.5 * (lo(a) + hi(a)) - 0.5 * cells * h;
   }

@@ -58,8 +58,9 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
     const Clump& c = p.clump;
     Eigen::VectorXd masses;
     if (!balanced_masses(c, p.info.mass, masses))
-      report.warnings.push_back(p.info.name + ": no positive sphere masses put the atoms' mass centre at the union's "
-                                              "centroid; masses shared by sphere volume (LAMMPS' gravity then exerts a couple)");
+      report.warnings.push_back(p.info.name +
+                                ": no positive sphere masses put the atoms' mass centre at the union's "
+                                "centroid; masses shared by sphere volume (LAMMPS' gravity then exerts a couple)");
     const Eigen::Vector3d& I = p.info.principal_moments;
     std::ostringstream o;
     o << "# grainshape export: clump '" << p.info.name << "' for fix rigid/small (length " << unit_symbol(options.output_unit)
@@ -75,8 +76,7 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
     o << "\nDiameters\n\n";
     for (Eigen::Index s = 0; s < c.size(); ++s) o << s + 1 << ' ' << fmt(2 * c.radii(s)) << '\n';
     o << "\nMasses\n\n";
-    for (Eigen::Index s = 0; s < c.size(); ++s)
-      o << s + 1 << ' ' << fmt(masses(s)) << '\n';
+    for (Eigen::Index s = 0; s < c.size(); ++s) o << s + 1 << ' ' << fmt(masses(s)) << '\n';
     const std::string file = detail::numbered_path(path, i, clumps.size());
     detail::write_text(file, o.str());
     report.files.push_back(file);
@@ -95,13 +95,15 @@ std::string lammps_commands(const ExportReport& report, const ExportOptions& opt
   o << "atom_style hybrid sphere molecular\natom_modify map array\n";
   for (std::size_t i = 0; i < report.files.size(); ++i)
     o << "molecule " << report.particles[i].name << ' ' << std::filesystem::path(report.files[i]).filename().string() << '\n';
-  o << "# or all templates as one set (fix deposit/pour ... mol grainshape_set molfrac ... picks among them):\n# molecule grainshape_set";
+  o << "# or all templates as one set (fix deposit/pour ... mol grainshape_set molfrac ... picks among them):\n# "
+       "molecule grainshape_set";
   for (const auto& f : report.files) o << ' ' << std::filesystem::path(f).filename().string();
-  o << "\n# after create_box: one rigid/small fix for the templates, then insert with fix deposit/pour ... mol <name> rigid grainshape_rigid.\n"
+  o << "\n# after create_box: one rigid/small fix for the templates, then insert with fix deposit/pour ... mol <name> "
+       "rigid grainshape_rigid.\n"
        "# 'reinit no' keeps the files' exact mass and inertia: by default rigid/small recomputes them from the atoms\n"
        "# (point masses) at the start of every later run command.\n";
-  o << "# fix grainshape_rigid all rigid/small molecule mol " << (report.particles.empty() ? "grain" : report.particles[0].name)
-    << " reinit no\n";
+  o << "# fix grainshape_rigid all rigid/small molecule mol "
+    << (report.particles.empty() ? "grain" : report.particles[0].name) << " reinit no\n";
   return o.str();
 }
 

@@ -122,7 +122,8 @@ std::string python_string(const std::string& s) {
 LevelSetGridProperties yade_levelset_grid_properties(const SignedDistanceGrid& g, double smear_coeff) {
   if (g.size[0] < 2 || g.size[1] < 2 || g.size[2] < 2 ||
       g.values.size() != static_cast<std::size_t>(g.size[0]) * g.size[1] * g.size[2])
-    throw InvalidInputError("yade_levelset_grid_properties: the grid needs at least 2 points per axis and one value per point");
+    throw InvalidInputError(
+        "yade_levelset_grid_properties: the grid needs at least 2 points per axis and one value per point");
   const double h = g.spacing;
   const double cell = h * h * h;
   const double phi_ref = smear_coeff != 0 ? std::sqrt(0.75) * h / smear_coeff : 0.0;
@@ -162,7 +163,8 @@ std::vector<YadeLevelSetGrain> yade_levelset_grains(const ParticleSet& particles
   if (!std::isfinite(ls.smear_coeff)) throw InvalidInputError("yade-levelset: smear_coeff is not finite");
   std::vector<YadeLevelSetGrain> out;
   for (std::size_t n = 0; n < particles.size(); ++n) {
-    const auto p = detail::prepare_mesh(particles[n].mesh, options, detail::item_name(options, n, particles.size()), true);
+    const auto p =
+        detail::prepare_mesh(particles[n].mesh, options, detail::item_name(options, n, particles.size()), true);
     YadeLevelSetGrain g;
     g.name = p.info.name;
     g.grid = signed_distance_grid(p.mesh, ls.grid);
@@ -196,7 +198,8 @@ std::vector<YadeLevelSetGrain> yade_levelset_grains(const ParticleSet& particles
 
 std::string yade_levelset_grid_path(const std::string& script_path) {
   const std::string suffix = ".py";
-  if (script_path.size() > suffix.size() && script_path.compare(script_path.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (script_path.size() > suffix.size() &&
+      script_path.compare(script_path.size() - suffix.size(), suffix.size(), suffix) == 0)
     return script_path.substr(0, script_path.size() - suffix.size()) + ".lsgrid";
   return script_path + ".lsgrid";
 }
@@ -215,9 +218,9 @@ ExportReport write_yade_levelset(const ParticleSet& particles, const std::string
   for (const auto& g : grains) {
     gf << "grain " << g.name << "\nsize " << g.grid.size[0] << ' ' << g.grid.size[1] << ' ' << g.grid.size[2]
        << "\norigin " << fmt(g.grid.origin(0)) << ' ' << fmt(g.grid.origin(1)) << ' ' << fmt(g.grid.origin(2))
-       << "\nspacing " << fmt(g.grid.spacing) << "\nsurface_nodes " << g.surface_nodes << "\nnodes_path " << g.nodes_path
-       << "\nsmear_coeff " << fmt(g.smear_coeff) << "\nvolume " << fmt(g.volume) << "\nmass " << fmt(g.mass)
-       << "\ninertia " << fmt(g.principal_moments(0)) << ' ' << fmt(g.principal_moments(1)) << ' '
+       << "\nspacing " << fmt(g.grid.spacing) << "\nsurface_nodes " << g.surface_nodes << "\nnodes_path "
+       << g.nodes_path << "\nsmear_coeff " << fmt(g.smear_coeff) << "\nvolume " << fmt(g.volume) << "\nmass "
+       << fmt(g.mass) << "\ninertia " << fmt(g.principal_moments(0)) << ' ' << fmt(g.principal_moments(1)) << ' '
        << fmt(g.principal_moments(2)) << "\nrotation";
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) gf << ' ' << fmt(g.pose.rotation(r, c));
@@ -237,8 +240,9 @@ ExportReport write_yade_levelset(const ParticleSet& particles, const std::string
   }
   std::ostringstream o;
   o << "# grainshape export: " << grains.size() << " level-set grain(s) for YADE LevelSet (LS-DEM; run: yade "
-    << filename_of(path) << ")\n# length unit " << unit_symbol(options.output_unit) << ", density " << fmt(options.density)
-    << "; the grids are in " << filename_of(grid_path) << " (next to this script, or in the working directory)\n"
+    << filename_of(path) << ")\n# length unit " << unit_symbol(options.output_unit) << ", density "
+    << fmt(options.density) << "; the grids are in " << filename_of(grid_path)
+    << " (next to this script, or in the working directory)\n"
     << "grainshape_density = " << fmt(options.density) << "\n"
     << "grainshape_grid_file = " << python_string(filename_of(grid_path)) << "\n"
     << loader_script;
@@ -266,8 +270,8 @@ std::vector<YadeLevelSetGrain> read_yade_levelset(const std::string& script_path
       if (t[0] == "end") {
         const std::size_t n = static_cast<std::size_t>(g.grid.size[0]) * g.grid.size[1] * g.grid.size[2];
         if (g.grid.values.size() != n)
-          throw IOError(at(k) + "grain " + g.name + " has " + std::to_string(g.grid.values.size()) + " values, expected " +
-                        std::to_string(n));
+          throw IOError(at(k) + "grain " + g.name + " has " + std::to_string(g.grid.values.size()) +
+                        " values, expected " + std::to_string(n));
         out.push_back(g);
         in_grain = in_values = false;
         continue;

@@ -18,8 +18,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -91,7 +91,8 @@ std::optional<Mesh> levelset_grain(const std::string& which) {
 ParticleSet deposit_grains() {
   ParticleSet ps;
   for (int k = 0; k < 3; ++k)
-    ps.push_back(Particle{"", "rock_00" + std::to_string(k), read_mesh(examples_dir + "/rock_00" + std::to_string(k) + ".ply")});
+    ps.push_back(
+        Particle{"", "rock_00" + std::to_string(k), read_mesh(examples_dir + "/rock_00" + std::to_string(k) + ".ply")});
   return ps;
 }
 ClumpSet deposit_clumps() {

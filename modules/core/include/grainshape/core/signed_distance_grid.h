@@ -72,9 +72,7 @@ struct SignedDistanceGrid {
     return (static_cast<std::size_t>(i) * size[1] + j) * size[2] + k;
   }
   [[nodiscard]] double value(int i, int j, int k) const { return values[index(i, j, k)]; }
-  [[nodiscard]] Eigen::Vector3d point(int i, int j, int k) const {
-    return origin + spacing * Eigen::Vector3d(i, j, k);
-  }
+  [[nodiscard]] Eigen::Vector3d point(int i, int j, int k) const { return origin + spacing * Eigen::Vector3d(i, j, k); }
 };
 
 /// The signed distance of `mesh` on a regular grid (see the file comment for the method).

@@ -53,13 +53,13 @@ LevelSetGridProperties yade_levelset_grid_properties(const SignedDistanceGrid& g
 /// One written grain.
 struct YadeLevelSetGrain {
   std::string name;
-  SignedDistanceGrid grid;  ///< in the written (principal) frame, output units
+  SignedDistanceGrid grid; ///< in the written (principal) frame, output units
   int surface_nodes = 0;
   int nodes_path = 2;
   double smear_coeff = 1.5;
-  double volume = 0, mass = 0;                                  ///< of the mesh
-  Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  ///< of the mesh, mass·length²
-  ExportPose pose;                                              ///< back to the original frame
+  double volume = 0, mass = 0;                                 ///< of the mesh
+  Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero(); ///< of the mesh, mass·length²
+  ExportPose pose;                                             ///< back to the original frame
 };
 
 /// The grains as write_yade_levelset writes them (grids and report entries), without writing.
