@@ -507,7 +507,7 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   const double d_eq = std::cbrt(6 * volume / std::numbers::pi);
   auto limits = [&](const internal::VoxelGrid& g, bool refine) {
     return SphereLimits{std::max(0.5, o.min_radius_fraction * d_eq / g.h), o.max_overlap_fraction * d_eq / g.h,
-                        refine && o.one_sided_moves};
+                        refine && o.one_sided_moves, Tolerances{}};
   };
   // The starts and their descent use the mass-first objective (the generator before the surface-fit
   // options); the surface refinement then descends from its result with `weights`, so the surface fit
