@@ -25,6 +25,15 @@ def main():
         axes[0].loglog(h, [max(abs(float(x["volume_rel_err"])), 1e-7) for x in sel], style, marker=".", label=g)
         axes[1].loglog(h, [float(x["moment_max_rel_err"]) for x in sel], style, marker=".", label=g)
         axes[2].loglog(h, [float(x["seconds"]) for x in sel], style, marker=".", label=g)
+    yade = os.path.join(RES, "levelset_yade.csv")
+    if os.path.exists(yade):  # YADE's own numbers (validation/levelset_yade.py) on top of our reproduction
+        with open(yade) as f:
+            y = list(csv.DictReader(f))
+        h = [float(x["h_over_d_eq"]) for x in y]
+        axes[0].loglog(h, [max(abs(float(x["yade_volume_rel_err"])), 1e-7) for x in y], "kx", ms=8, mew=1.5,
+                       label="YADE 2023.02a itself (rock, ellipsoid, sh)")
+        axes[1].loglog(h, [float(x["yade_moment_max_rel_err"]) for x in y], "kx", ms=8, mew=1.5,
+                       label="YADE 2023.02a itself (rock, ellipsoid, sh)")
     axes[0].loglog(q, [2 * v * v for v in q], "k-", lw=2, label="engine-test tolerance 2 (h/d_eq)²")
     axes[1].loglog(q, [4 * v * v for v in q], "k-", lw=2, label="engine-test tolerance 4 (h/d_eq)²")
     axes[0].set_title("|V_grid − V_mesh| / V_mesh")
