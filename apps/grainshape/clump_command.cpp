@@ -55,7 +55,7 @@ CLI::App* add_clump_command(CLI::App& app, ClumpCommandOptions& o) {
   c->add_flag("--mass-first", o.mass_first, "optimised: skip the surface refinement (the generator before it)");
   c->add_option(
        "--surface-weight", o.surface_weight,
-       "optimised: weight of the symmetric difference against the mass terms in the surface refinement (default 10)")
+       "optimised: weight of the symmetric difference against the mass terms in the surface refinement's last stage (default 30)")
       ->check(finite_range(0, 1e6));
   c->add_option("--min-radius", o.min_radius, "optimised: smallest sphere radius as a fraction of d_eq (default 0)")
       ->check(finite_range(0, 0.5, false, true));

@@ -25,7 +25,7 @@ struct ClumpCommandOptions {
   int restarts = 1;                 ///< optimised: k-means starts besides the greedy one
   std::uint64_t kmeans_seed = 1;    ///< optimised: k-means++ seed
   bool mass_first = false;          ///< optimised: no surface refinement (the generator before it)
-  double surface_weight = 10;       ///< optimised: weight of the symmetric difference in the refinement
+  double surface_weight = 30;       ///< optimised: weight of the symmetric difference in the refinement
   double min_radius = 0;            ///< optimised: smallest radius / d_eq
   double max_overlap = 0;           ///< optimised: largest overlap depth / d_eq (0 = none)
   std::string out_path;             ///< clump CSV; empty = none

@@ -117,4 +117,9 @@ TEST_CASE("optimised clump: bad weights and limits", "[clump][optimised][surface
   o.max_overlap_fraction = 0;
   o.relocations = -1;
   REQUIRE_THROWS_AS(optimised_clump(m, o), InvalidInputError);
+  o.relocations = 0;
+  o.refinement_continuation = {};
+  REQUIRE_THROWS_AS(optimised_clump(m, o), InvalidInputError);
+  o.refinement_continuation = {0.5, 0};
+  REQUIRE_THROWS_AS(optimised_clump(m, o), InvalidInputError);
 }

@@ -492,6 +492,11 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   if (!(std::isfinite(o.min_radius_fraction) && o.min_radius_fraction >= 0 && o.min_radius_fraction < 0.5))
     throw InvalidInputError("optimised clump: min_radius_fraction must be in [0, 0.5)");
   if (o.relocations < 0) throw InvalidInputError("optimised clump: relocations must be >= 0");
+  if (o.refinement_continuation.empty())
+    throw InvalidInputError("optimised clump: refinement_continuation needs at least one stage (1 = the weights as given)");
+  for (double k : o.refinement_continuation)
+    if (!(std::isfinite(k) && k > 0))
+      throw InvalidInputError("optimised clump: refinement_continuation factors must be finite and > 0");
   if (!(std::isfinite(o.max_overlap_fraction) && o.max_overlap_fraction >= 0))
     throw InvalidInputError("optimised clump: max_overlap_fraction must be finite and >= 0");
   internal::require_outward_solid(mesh, "optimised clump");
@@ -559,7 +564,18 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
       const MassErrors e0 = mass_errors(cov.state(), tf);
       SphereLimits lr = limits(fine, true);
       lr.tolerances = {std::max(w.mass_tolerance, e0.volume), std::max(w.mass_tolerance, e0.moments)};
-      const double f = descend(fine, tf, balls, 0.25, o.max_sweeps, false, w, lr);
+      // Continuation: the surface terms grow over the stages (a weak surface term first moves the spheres
+      // where the mass terms allow, a strong one then fits the surface), instead of one descent at the
+      // final weights, which stalls earlier (validation/clump_pareto: 50 spheres, 0.109 → 0.082 on
+      // sh_grain_000, 0.091 → 0.079 on Human_femur).
+      double f = 0;
+      for (double k : o.refinement_continuation) {
+        ClumpObjectiveWeights wk = w;
+        wk.symmetric_difference *= k;
+        wk.outside *= k;
+        wk.uncovered *= k;
+        f = descend(fine, tf, balls, 0.25, o.max_sweeps, false, wk, lr);
+      }
       relocate(fine, tf, balls, f, o.relocations, 0.25, o.max_sweeps, w, lr);
     }
   }
@@ -572,7 +588,11 @@ Clump optimised_clump(const Mesh& mesh, const OptimisedClumpOptions& o) {
   ps << "spheres=" << o.spheres << " resolution=" << o.resolution << " max_sweeps=" << o.max_sweeps
      << " optimise=" << (o.optimise ? 1 : 0) << " restarts=" << o.restarts << " seed=" << o.seed
      << " surface_start=" << (o.surface_start ? 1 : 0) << " surface_refinement=" << (o.surface_refinement ? 1 : 0)
-     << " one_sided_moves=" << (o.one_sided_moves ? 1 : 0) << " relocations=" << o.relocations
+     << " one_sided_moves=" << (o.one_sided_moves ? 1 : 0) << " continuation=" << [&] {
+          std::ostringstream c;
+          for (std::size_t i = 0; i < o.refinement_continuation.size(); ++i) c << (i ? "," : "") << o.refinement_continuation[i];
+          return c.str();
+        }() << " relocations=" << o.relocations
      << " weights=" << w.symmetric_difference << ',' << w.outside << ',' << w.uncovered << ',' << w.volume << ','
      << w.moments << ',' << w.centroid << ',' << w.mass_penalty << ',' << w.mass_tolerance
      << " min_radius_fraction=" << o.min_radius_fraction << " max_overlap_fraction=" << o.max_overlap_fraction;

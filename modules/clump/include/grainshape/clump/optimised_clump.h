@@ -16,6 +16,7 @@
 #include "grainshape/core/mesh.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace grainshape {
 
@@ -25,12 +26,13 @@ namespace grainshape {
 ///   + mass_penalty · (max(0, e_V − τ_V) + max(0, e_I − τ_I)),
 /// e_V = |V_c − V|/V, e_I = max_i |I_c,i − I_i|/I_i (principal moments about each body's own centroid),
 /// V_out the clump outside the particle (protrusion), V_unc the particle not covered, r_g the particle's
-/// radius of gyration, all counted on the sample voxels. These weights drive the surface refinement; there
+/// radius of gyration, all counted on the sample voxels. These weights drive the surface refinement (its
+/// last stage; earlier stages scale the surface terms by OptimisedClumpOptions::refinement_continuation); there
 /// τ_V and τ_I are the larger of mass_tolerance and the mass-first clump's own e_V and e_I, so the surface
-/// fit (10 times the mass terms by default) cannot buy a volume or moment error beyond what the mass-first
+/// fit (30 times the mass terms by default) cannot buy a volume or moment error beyond what the mass-first
 /// objective reached (or mass_tolerance). `outside`/`uncovered` weigh one side of the surface error more.
 struct ClumpObjectiveWeights {
-  double symmetric_difference = 10;
+  double symmetric_difference = 30;
   double outside = 0;
   double uncovered = 0;
   double volume = 1;
@@ -53,6 +55,9 @@ struct OptimisedClumpOptions {
   ClumpObjectiveWeights weights; ///< the surface refinement's objective (surface fit against mass properties)
   /// After the mass-first descent, descend again on the fine grid with `weights` (and one-sided moves).
   bool surface_refinement = true;
+  /// Stages of the refinement: one descent per factor, with the surface terms of `weights` times it (the
+  /// last should be 1). The default raises the symmetric-difference weight 3 → 10 → 30.
+  std::vector<double> refinement_continuation = {0.1, 1.0 / 3, 1.0};
   /// Also start from the Ferellec–McDowell clump of the same sphere count (spheres touching the surface
   /// at vertices: a close surface fit) and let the descent correct its mass properties; the start with
   /// the lowest objective wins (it seldom does: Ferellec–McDowell's inscribed spheres are far from the
