@@ -1,7 +1,7 @@
 # The tool is a thin shell over the whole library: it needs every module (GRAINSHAPE_MODULES at its default).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(grainshape_cli main.cpp commands.cpp sample_run.cpp report_command.cpp report_html.cpp sample_plots.cpp svg_chart.cpp inputs.cpp convert_particles.cpp)
+add_executable(grainshape_cli main.cpp commands.cpp info_command.cpp convert_command.cpp sample_run.cpp report_command.cpp report_html.cpp sample_plots.cpp svg_chart.cpp inputs.cpp convert_particles.cpp)
 set_target_properties(grainshape_cli PROPERTIES OUTPUT_NAME grainshape RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(grainshape_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_VERSION="${PROJECT_VERSION}")

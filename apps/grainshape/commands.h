@@ -97,6 +97,12 @@ int run_formats();
 /// Writes `text` to `path` (binary, truncating); false when the file cannot be written.
 bool write_text(const std::string& path, const std::string& text);
 
+/// Prints "grainshape: message" on stderr.
+void report_error(const std::string& message);
+
+/// x with 6 significant digits (%.6g), for summary lines.
+std::string number(double x);
+
 /// `s` as one CSV field: RFC 4180 quoting where needed.
 std::string csv_field(const std::string& s);
 
