@@ -1,1 +1,1 @@
-"""placeholder"""
+"""YADE helpers (docs/python.md, "YADE"); filled in below."""
