@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace grainshape::python {
 
@@ -12,17 +13,17 @@ namespace {
 py::array as_array(const py::handle& h, const std::string& what) {
   // Lists and tuples are fine too: numpy makes them arrays (C-contiguous).
   py::array a = py::array::ensure(h);
-  if (!a || a.dtype().kind() == 'O')
+  if (!a || std::string("biufc").find(a.dtype().kind()) == std::string::npos)
     throw InvalidInputError(what + ": expected a numeric array, got " + std::string(py::str(py::type::of(h).attr("__name__"))));
   return a;
 }
 
-void require_shape(const py::array& a, int ndim, py::ssize_t cols, const std::string& what) {
+void require_shape(const py::array& a, int ndim, py::ssize_t cols, const std::string& what, const char* rows = "n") {
   if (a.ndim() != ndim || (cols > 0 && a.shape(ndim - 1) != cols)) {
     std::string shape = "(";
     for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
     shape += a.ndim() == 1 ? ",)" : ")";
-    throw InvalidInputError(what + ": expected shape " + (ndim == 2 ? "(n, " + std::to_string(cols) + ")" : "(n,)") +
+    throw InvalidInputError(what + ": expected shape " + (ndim == 2 ? "(" + std::string(rows) + ", " + std::to_string(cols) + ")" : "(" + std::string(rows) + ",)") +
                             ", got " + shape);
   }
   if (!(a.flags() & py::array::c_style))
@@ -55,7 +56,7 @@ Vertices vertices_from_array(const py::handle& h, const std::string& what) {
 
 Triangles triangles_from_array(const py::handle& h, Eigen::Index vertices, const std::string& what) {
   const py::array a = as_array(h, what);
-  require_shape(a, 2, 3, what);
+  require_shape(a, 2, 3, what, "m");
   const char k = dtype_kind(a);
   if (k != 'i' && k != 'u')
     throw InvalidInputError(what + ": expected integer vertex indices (int32 or int64), got dtype " +

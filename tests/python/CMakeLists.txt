@@ -1,0 +1,10 @@
+# pytest tests of the Python module (docs/python.md, "Tests"), one ctest test per file, label `python`.
+# They import grainshape from build/python and run the CLI for the comparisons.
+set(_py_tests test_cli_equality test_arrays test_exceptions test_threads test_clump_export test_roughness test_form)
+foreach(t IN LISTS _py_tests)
+  add_test(NAME python.${t}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python.${t} PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRAINSHAPE_CLI=$<TARGET_FILE:grainshape_cli>;GRAINSHAPE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
+endforeach()
