@@ -57,7 +57,7 @@ py::array readonly_view(const Matrix& m, const py::handle& owner) {
 }
 
 /// py::enum_ with the library's value names, a constructor from such a name (so an option field also
-/// takes "min_volume"; InvalidInputError listing the names otherwise) and str() = the name.
+/// takes "min_volume"; InvalidInputError listing the names otherwise); `.name` is that name.
 template <class E>
 py::enum_<E> named_enum(py::handle scope, const char* name, std::initializer_list<std::pair<const char*, E>> values,
                         const char* doc = "") {
@@ -74,7 +74,6 @@ py::enum_<E> named_enum(py::handle scope, const char* name, std::initializer_lis
           return members[py::str(s)].template cast<E>();
         }),
         py::arg("name"));
-  e.def("__str__", [](const py::object& self) { return self.attr("name"); });
   py::implicitly_convertible<py::str, E>();
   return e;
 }
