@@ -51,6 +51,9 @@ endforeach()
 if(TARGET grainshape_cli)
   add_subdirectory(cli)
 endif()
+if(TARGET grainshape_python AND TARGET grainshape_cli)
+  add_subdirectory(python) # pytest tests of the Python module (label python)
+endif()
 
 # catch_discover_tests splits test names at ';' (CMake list separator): such a test becomes fragments that
 # match nothing and "pass" without running. This test fails when any TEST_CASE name contains one.
