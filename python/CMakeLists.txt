@@ -31,8 +31,11 @@ set_target_properties(grainshape_python PROPERTIES
   OUTPUT_NAME _grainshape
   LIBRARY_OUTPUT_DIRECTORY ${GRAINSHAPE_PYTHON_DIR}
   CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON
-  INSTALL_RPATH ${CMAKE_INSTALL_FULL_LIBDIR})
+  VISIBILITY_INLINES_HIDDEN ON)
+# Installed, the module finds the libraries relative to itself (any --prefix), else where configured.
+file(RELATIVE_PATH _grainshape_python_to_lib ${CMAKE_INSTALL_PREFIX}/${GRAINSHAPE_PYTHON_INSTALL_DIR}/grainshape
+  ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(grainshape_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_grainshape_python_to_lib};${CMAKE_INSTALL_FULL_LIBDIR}")
 # The glue only converts arguments and results; -O1 halves the compile time of these template-heavy TUs.
 target_compile_options(grainshape_python PRIVATE -O1 -Wall -Wextra)
 foreach(m IN LISTS GRAINSHAPE_ALL_MODULES)
