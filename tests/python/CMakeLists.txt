@@ -8,3 +8,14 @@ foreach(t IN LISTS _py_tests)
   set_tests_properties(python.${t} PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRAINSHAPE_CLI=$<TARGET_FILE:grainshape_cli>;GRAINSHAPE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
 endforeach()
+
+# grainshape.yade inside YADE's Python (Debian's yade uses the system python3): label engines.
+find_program(GRAINSHAPE_YADE yade)
+if(GRAINSHAPE_YADE)
+  add_test(NAME engine.yade.python_bodies
+    COMMAND ${GRAINSHAPE_YADE} -n -x ${CMAKE_CURRENT_SOURCE_DIR}/yade_gravity.py ${PROJECT_SOURCE_DIR}/examples
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(engine.yade.python_bodies PROPERTIES LABELS "engines;python" TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "ALL PASSED" FAIL_REGULAR_EXPRESSION "FAIL "
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
