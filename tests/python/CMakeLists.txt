@@ -1,6 +1,7 @@
 # pytest tests of the Python module (docs/python.md, "Tests"), one ctest test per file, label `python`.
 # They import grainshape from build/python and run the CLI for the comparisons.
-set(_py_tests test_cli_equality test_arrays test_exceptions test_threads test_clump_export test_roughness test_form)
+set(_py_tests test_cli_equality test_arrays test_exceptions test_threads test_clump_export test_roughness test_form
+  test_inputs)
 foreach(t IN LISTS _py_tests)
   add_test(NAME python.${t}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py
@@ -15,7 +16,7 @@ if(GRAINSHAPE_YADE)
   add_test(NAME engine.yade.python_bodies
     COMMAND ${GRAINSHAPE_YADE} -n -x ${CMAKE_CURRENT_SOURCE_DIR}/yade_gravity.py ${PROJECT_SOURCE_DIR}/examples
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(engine.yade.python_bodies PROPERTIES LABELS "engines;python" TIMEOUT 300
+  set_tests_properties(engine.yade.python_bodies PROPERTIES LABELS engines TIMEOUT 300
     PASS_REGULAR_EXPRESSION "ALL PASSED" FAIL_REGULAR_EXPRESSION "FAIL "
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
