@@ -24,8 +24,9 @@ Clump = clump.Clump
 HeightMap = roughness.HeightMap
 Profile = roughness.Profile
 
+# IOError is not in __all__: a star import would shadow the built-in IOError (OSError) with this subclass.
 __all__ = [
-    "Error", "InvalidInputError", "IOError", "TopologyError", "SolverError",
+    "Error", "InvalidInputError", "TopologyError", "SolverError",
     "Mesh", "Particle", "Clump", "HeightMap", "Profile", "Analysis",
     "read", "load", "read_mesh", "write_mesh",
     "check_mesh", "mass_properties", "convex_hull", "characterise", "analyse", "analysis_options",

@@ -20,3 +20,11 @@ if(GRAINSHAPE_YADE)
     PASS_REGULAR_EXPRESSION "ALL PASSED" FAIL_REGULAR_EXPRESSION "FAIL "
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+
+# cmake --install puts a package that Debian's python3 imports with nothing but PYTHONPATH set to the
+# dist-packages folder (the module finds the libraries by its $ORIGIN RUNPATH).
+add_test(NAME python.installed_package
+  COMMAND sh -c "rm -rf install && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix \"$PWD/install\" >/dev/null && cd / && PYTHONPATH=\"$OLDPWD/install/${GRAINSHAPE_PYTHON_INSTALL_DIR}\" '${Python3_EXECUTABLE}' -c 'import grainshape as gs; print(gs.__file__, gs.mass_properties(gs.core.box(2.0, 1.0, 3.0)).volume)'"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.installed_package PROPERTIES LABELS python
+  PASS_REGULAR_EXPRESSION "install/${GRAINSHAPE_PYTHON_INSTALL_DIR}/grainshape/__init__.py 6.0")

@@ -3,6 +3,7 @@ input and options (docs/python.md, "analyse"). Only the keys the CLI adds are le
 info key (images, tet meshes, point clouds) and the curvature "file" keys of --curvature-out."""
 
 import json
+import pathlib
 
 import pytest
 
@@ -79,3 +80,14 @@ def test_open_mesh_from_vertices(tmp_path):
     got = python_particles([path])
     assert got == [strip(e) for e in expected]
     assert got[0]["from_vertices"] is True and got[0]["boundary_edges"] == 3
+
+
+def test_repair_components(tmp_path):
+    # Two cubes in one mesh: repaired into two components, each analysed as "<name> component k".
+    data = pathlib.Path(__file__).parents[1] / "data" / "cli"
+    files = [data / "two_cubes.obj", data / "open_cube.obj"]
+    expected = cli_particles(tmp_path, "characterise", files, "--repair")
+    got = [a.to_dict() for f in files for p in gs.read(str(f)) for a in gs.analyse(p, repair=True)]
+    assert len(got) == len(expected) >= 3
+    assert got == [strip(e) for e in expected]
+    assert all("repair" in g for g in got)
