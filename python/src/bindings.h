@@ -53,7 +53,7 @@ py::array readonly_view(const Matrix& m, const py::handle& owner) {
                         {static_cast<py::ssize_t>(sizeof(Scalar) * m.cols()), static_cast<py::ssize_t>(sizeof(Scalar))},
                         m.data(), owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(a);
+  return a;
 }
 
 /// py::enum_ with the library's value names, a constructor from such a name (so an option field also
