@@ -28,7 +28,7 @@ Profile = roughness.Profile
 __all__ = [
     "Error", "InvalidInputError", "TopologyError", "SolverError",
     "Mesh", "Particle", "Clump", "HeightMap", "Profile", "Analysis",
-    "read", "load", "read_mesh", "write_mesh",
+    "read", "load", "image_particles", "read_mesh", "write_mesh",
     "check_mesh", "mass_properties", "convex_hull", "characterise", "analyse", "analysis_options",
     "generate_clump", "union_properties", "read_clump", "write_clump",
     "write_export", "export_targets", "roughness_chain", "decimate", "hausdorff_distance",
@@ -81,6 +81,24 @@ def read(path, **options):
     neighbours, remove_isolated_vertices (default False, as the CLI: analyse counts isolated vertices
     in the check and leaves them out of everything else)."""
     return list(load(path, **options).particles)
+
+
+def image_particles(labels, voxel_size=1.0, origin=(0.0, 0.0, 0.0), *, min_voxels=1, only=None, background=0,
+                    surface="smooth", source=""):
+    """The particles of a labelled image held in numpy, ``labels[z, y, x]`` (how a TIFF stack or
+    MetaImage reads into numpy): one smooth surface per label, named "label N" (imaging/label_surfaces.h).
+    voxel_size is 1 or 3 values (x, y, z), origin the position of voxel (0, 0, 0)'s centre; ``only``
+    keeps those labels."""
+    vs = [float(voxel_size)] * 3 if isinstance(voxel_size, (int, float)) else [float(v) for v in voxel_size]
+    if len(vs) != 3:
+        raise InvalidInputError(f"voxel_size: expected 1 or 3 values, got {len(vs)}")
+    o = imaging.LabelSurfaceOptions()
+    o.min_voxels = int(min_voxels)
+    if only is not None:
+        o.labels = [int(x) for x in only]
+    o.background = int(background)
+    o.surface.method = imaging.SurfaceMethod(surface)
+    return list(imaging.label_particles(labels, vs, [float(x) for x in origin], source, o))
 
 
 def read_mesh(path, **options):

@@ -1,7 +1,10 @@
 // imaging: any particle input through load_particles (imaging/load_particles.h, docs/imaging.md).
 #include "bindings.h"
 
+#include <grainshape/imaging/label_surfaces.h>
 #include <grainshape/imaging/load_particles.h>
+
+#include <limits>
 
 namespace grainshape::python {
 
@@ -90,6 +93,34 @@ void bind_imaging(py::module_& m) {
       .def_readonly("info", &ParticleInput::info)
       .def_readonly("warnings", &ParticleInput::warnings);
   m.def("load_particles", &load_particles, py::arg("path"), py::arg("options") = LoadParticlesOptions{}, release_gil());
+
+  // A labelled image held in numpy: labels[z, y, x] (C order, so x is fastest, as LabelImage stores it).
+  m.def(
+      "label_particles",
+      [](const py::handle& array, const Eigen::Vector3d& voxel_size, const Eigen::Vector3d& origin, const std::string& source,
+         const LabelSurfaceOptions& options) {
+        const py::array a = py::array::ensure(array);
+        if (!a || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u') || a.ndim() != 3)
+          throw InvalidInputError("labels: expected a 3-D array of integer labels indexed [z, y, x]");
+        if (!(a.flags() & py::array::c_style)) throw InvalidInputError("labels: array is not C-contiguous; pass numpy.ascontiguousarray(labels)");
+        const auto d = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
+        LabelImage image;
+        image.dims = {d.shape(2), d.shape(1), d.shape(0)};
+        image.voxel_size = voxel_size;
+        image.origin = origin;
+        image.labels.assign(static_cast<std::size_t>(d.size()), 0);
+        for (py::ssize_t i = 0; i < d.size(); ++i) {
+          const std::int64_t v = d.data()[i];
+          if (v < 0 || v > std::numeric_limits<std::uint32_t>::max())
+            throw InvalidInputError("labels: value " + std::to_string(v) + " at flat index " + std::to_string(i) +
+                                    " is not a label (0 .. 2^32 - 1)");
+          if (v != 0) image.labels.set(static_cast<std::size_t>(i), static_cast<std::uint32_t>(v));
+        }
+        py::gil_scoped_release release;
+        return label_particles(image, source, options);
+      },
+      py::arg("labels"), py::arg("voxel_size"), py::arg("origin"), py::arg("source"), py::arg("options") = LabelSurfaceOptions{},
+      "label_particles (imaging/label_surfaces.h) of a numpy label array [z, y, x]: one particle per label");
 }
 
 } // namespace grainshape::python

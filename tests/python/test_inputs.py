@@ -40,6 +40,21 @@ def test_labelled_image_equals_cli_and_voxel_counts(tmp_path):
     assert got == [{k: v for k, v in e.items() if k != "image"} for e in cli]
 
 
+def test_numpy_label_array_equals_the_file(tmp_path):
+    path, labels = two_grain_image(tmp_path)
+    from_file = gs.read(path)
+    from_array = gs.image_particles(labels, 0.5, source=str(path))
+    assert [p.name for p in from_array] == ["label 1", "label 2"]
+    for a, b in zip(from_array, from_file):
+        assert np.array_equal(a.mesh.V, b.mesh.V) and np.array_equal(a.mesh.F, b.mesh.F)
+    only = gs.image_particles(labels, [0.5, 0.5, 0.5], only=[2])
+    assert [p.name for p in only] == ["label 2"]
+    with pytest.raises(ValueError, match=r"labels: expected a 3-D array of integer labels indexed \[z, y, x\]"):
+        gs.image_particles(labels[0], 0.5)
+    with pytest.raises(ValueError, match="labels: value -1 at flat index 0"):
+        gs.image_particles(np.full((2, 2, 2), -1), 0.5)
+
+
 def test_point_cloud_is_reconstructed(tmp_path):
     # Points on a sphere of radius 2: the reconstructed surface encloses nearly its volume.
     rng = np.random.default_rng(3)
