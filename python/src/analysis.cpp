@@ -48,11 +48,12 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("ok", &ParticleAnalysis::ok)
       .def_property_readonly("label", &ParticleAnalysis::label);
 
-  m.def("analyse_particle", &analyse_particle, py::arg("particle"), py::arg("options") = ParticleAnalysisOptions{}, release_gil());
+  m.def("analyse_particle", &analyse_particle, py::arg("particle"), py::arg("options") = ParticleAnalysisOptions{},
+        release_gil());
   m.def("analyse_repaired", &analyse_repaired, py::arg("particle"), py::arg("options") = ParticleAnalysisOptions{},
         py::arg("repair_options") = RepairOptions{}, release_gil());
-  m.def("particle_json", &particle_json, py::arg("analysis"), py::arg("options"), py::arg("error_message") = "", release_gil(),
-        "The particle's JSON object, as grainshape info/characterise write it (compact)");
+  m.def("particle_json", &particle_json, py::arg("analysis"), py::arg("options"), py::arg("error_message") = "",
+        release_gil(), "The particle's JSON object, as grainshape info/characterise write it (compact)");
   m.def("solid_problems", &solid_problems, py::arg("check"));
 }
 

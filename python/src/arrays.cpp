@@ -14,7 +14,8 @@ py::array as_array(const py::handle& h, const std::string& what) {
   // Lists and tuples are fine too: numpy makes them arrays (C-contiguous).
   py::array a = py::array::ensure(h);
   if (!a || std::string("biufc").find(a.dtype().kind()) == std::string::npos)
-    throw InvalidInputError(what + ": expected a numeric array, got " + std::string(py::str(py::type::of(h).attr("__name__"))));
+    throw InvalidInputError(what + ": expected a numeric array, got " +
+                            std::string(py::str(py::type::of(h).attr("__name__"))));
   return a;
 }
 
@@ -23,12 +24,14 @@ void require_shape(const py::array& a, int ndim, py::ssize_t cols, const std::st
     std::string shape = "(";
     for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
     shape += a.ndim() == 1 ? ",)" : ")";
-    throw InvalidInputError(what + ": expected shape " + (ndim == 2 ? "(" + std::string(rows) + ", " + std::to_string(cols) + ")" : "(" + std::string(rows) + ",)") +
-                            ", got " + shape);
+    throw InvalidInputError(
+        what + ": expected shape " +
+        (ndim == 2 ? "(" + std::string(rows) + ", " + std::to_string(cols) + ")" : "(" + std::string(rows) + ",)") +
+        ", got " + shape);
   }
   if (!(a.flags() & py::array::c_style))
-    throw InvalidInputError(what + ": array is not C-contiguous (a transposed or sliced view); pass numpy.ascontiguousarray(" +
-                            what + ")");
+    throw InvalidInputError(
+        what + ": array is not C-contiguous (a transposed or sliced view); pass numpy.ascontiguousarray(" + what + ")");
 }
 
 char dtype_kind(const py::array& a) { return a.dtype().kind(); }
@@ -48,7 +51,8 @@ Vertices vertices_from_array(const py::handle& h, const std::string& what) {
     for (int j = 0; j < 3; ++j) {
       const double x = p[3 * i + j];
       if (!std::isfinite(x))
-        throw InvalidInputError(what + ": row " + std::to_string(i) + " holds a non-finite value (" + std::to_string(x) + ")");
+        throw InvalidInputError(what + ": row " + std::to_string(i) + " holds a non-finite value (" +
+                                std::to_string(x) + ")");
       V(i, j) = x;
     }
   return V;
@@ -67,8 +71,8 @@ Triangles triangles_from_array(const py::handle& h, Eigen::Index vertices, const
     const auto u = py::array_t<unsigned long long, py::array::c_style>::ensure(a);
     for (py::ssize_t i = 0; i < u.size(); ++i)
       if (u.data()[i] >= static_cast<unsigned long long>(vertices))
-        throw InvalidInputError(what + ": face " + std::to_string(i / 3) + " has vertex index " + std::to_string(u.data()[i]) +
-                                ", outside [0, " + std::to_string(vertices) + ")");
+        throw InvalidInputError(what + ": face " + std::to_string(i / 3) + " has vertex index " +
+                                std::to_string(u.data()[i]) + ", outside [0, " + std::to_string(vertices) + ")");
   }
   Triangles F(d.shape(0), 3);
   const long long* p = d.data();

@@ -70,7 +70,8 @@ py::enum_<E> named_enum(py::handle scope, const char* name, std::initializer_lis
   const std::string type_name = name;
   e.def(py::init([type_name, known](const std::string& s) {
           const py::dict members = py::type::of<E>().attr("__members__");
-          if (!members.contains(s)) throw InvalidInputError(type_name + ": unknown name '" + s + "' (known: " + known + ")");
+          if (!members.contains(s))
+            throw InvalidInputError(type_name + ": unknown name '" + s + "' (known: " + known + ")");
           return members[py::str(s)].template cast<E>();
         }),
         py::arg("name"));

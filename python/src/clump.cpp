@@ -9,7 +9,8 @@ namespace grainshape::python {
 
 namespace {
 
-Clump clump_from_arrays(const py::handle& centres, const py::handle& radii, std::string method, std::string parameters) {
+Clump clump_from_arrays(const py::handle& centres, const py::handle& radii, std::string method,
+                        std::string parameters) {
   Clump c;
   c.centres = vertices_from_array(centres, "centres");
   c.radii = vector_from_array(radii, c.centres.rows(), "radii");
@@ -23,28 +24,36 @@ Clump clump_from_arrays(const py::handle& centres, const py::handle& radii, std:
 
 void bind_clump(py::module_& m) {
   py::class_<Clump>(m, "Clump", "Spheres centres (n×3) and radii (n) of one particle (clump/clump.h)")
-      .def(py::init(&clump_from_arrays), py::arg("centres"), py::arg("radii"), py::arg("method") = "", py::arg("parameters") = "")
-      .def_property_readonly("centres", [](const py::object& self) { return readonly_view(self.cast<const Clump&>().centres, self); })
+      .def(py::init(&clump_from_arrays), py::arg("centres"), py::arg("radii"), py::arg("method") = "",
+           py::arg("parameters") = "")
+      .def_property_readonly(
+          "centres", [](const py::object& self) { return readonly_view(self.cast<const Clump&>().centres, self); })
       .def_property_readonly("radii",
                              [](const py::object& self) {
                                const Clump& c = self.cast<const Clump&>();
-                               py::array_t<double> a({static_cast<py::ssize_t>(c.radii.size())}, {static_cast<py::ssize_t>(sizeof(double))},
-                                                     c.radii.data(), self);
+                               py::array_t<double> a({static_cast<py::ssize_t>(c.radii.size())},
+                                                     {static_cast<py::ssize_t>(sizeof(double))}, c.radii.data(), self);
                                py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
                                return a;
                              })
       .def_readonly("method", &Clump::method)
       .def_readonly("parameters", &Clump::parameters)
       .def("__len__", &Clump::size)
-      .def("__repr__", [](const Clump& c) { return "<grainshape.Clump " + std::to_string(c.size()) + " spheres, method '" + c.method + "'>"; });
+      .def("__repr__", [](const Clump& c) {
+        return "<grainshape.Clump " + std::to_string(c.size()) + " spheres, method '" + c.method + "'>";
+      });
   m.def("read_clump_csv", &read_clump_csv, py::arg("path"), release_gil());
   m.def("write_clump_csv", &write_clump_csv, py::arg("clump"), py::arg("path"), release_gil());
   m.def("non_redundant_spheres", &non_redundant_spheres, py::arg("clump"));
 
   named_enum<ClumpMethod>(m, "ClumpMethod",
-                          {{"favier", ClumpMethod::Favier}, {"fm", ClumpMethod::FerellecMcDowell}, {"edt", ClumpMethod::Edt},
+                          {{"favier", ClumpMethod::Favier},
+                           {"fm", ClumpMethod::FerellecMcDowell},
+                           {"edt", ClumpMethod::Edt},
                            {"optimised", ClumpMethod::Optimised}});
-  named_enum<FavierDistance>(m, "FavierDistance", {{"min", FavierDistance::Min}, {"mean", FavierDistance::Mean}, {"max", FavierDistance::Max}});
+  named_enum<FavierDistance>(
+      m, "FavierDistance",
+      {{"min", FavierDistance::Min}, {"mean", FavierDistance::Mean}, {"max", FavierDistance::Max}});
   py::class_<FavierOptions>(m, "FavierOptions")
       .def(py::init<>())
       .def_readwrite("spheres", &FavierOptions::spheres)
@@ -80,9 +89,10 @@ void bind_clump(py::module_& m) {
       .def_readwrite("ferellec_mcdowell", &ClumpGeneratorOptions::ferellec_mcdowell)
       .def_readwrite("edt", &ClumpGeneratorOptions::edt)
       .def_readwrite("optimised", &ClumpGeneratorOptions::optimised)
-      .def("set_spheres", &ClumpGeneratorOptions::set_spheres, py::arg("spheres"), py::return_value_policy::reference_internal);
-  m.def("generate_clump", py::overload_cast<const Mesh&, ClumpMethod, const ClumpGeneratorOptions&>(&generate_clump), py::arg("mesh"),
-        py::arg("method"), py::arg("options") = ClumpGeneratorOptions{}, release_gil());
+      .def("set_spheres", &ClumpGeneratorOptions::set_spheres, py::arg("spheres"),
+           py::return_value_policy::reference_internal);
+  m.def("generate_clump", py::overload_cast<const Mesh&, ClumpMethod, const ClumpGeneratorOptions&>(&generate_clump),
+        py::arg("mesh"), py::arg("method"), py::arg("options") = ClumpGeneratorOptions{}, release_gil());
 
   py::class_<UnionProperties>(m, "UnionProperties", "Exact volume, centroid and inertia of the union of the spheres")
       .def_readonly("volume", &UnionProperties::volume)

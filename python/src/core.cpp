@@ -60,13 +60,18 @@ void bind_core(py::module_& m) {
       .def_readonly("inertia", &MassProperties::inertia)
       .def_readonly("principal_moments", &MassProperties::principal_moments)
       .def_readonly("principal_axes", &MassProperties::principal_axes);
-  m.def("mass_properties", &mass_properties, py::arg("mesh"), py::arg("options") = MassPropertiesOptions{}, release_gil());
+  m.def("mass_properties", &mass_properties, py::arg("mesh"), py::arg("options") = MassPropertiesOptions{},
+        release_gil());
   m.def("surface_area", &surface_area, py::arg("mesh"), release_gil());
   m.def("signed_volume", &signed_volume, py::arg("mesh"), release_gil());
 
   named_enum<HullAlgorithm>(m, "HullAlgorithm",
-                            {{"automatic", HullAlgorithm::automatic}, {"quickhull", HullAlgorithm::quickhull}, {"cgal", HullAlgorithm::cgal}});
-  py::class_<ConvexHullOptions>(m, "ConvexHullOptions").def(py::init<>()).def_readwrite("algorithm", &ConvexHullOptions::algorithm);
+                            {{"automatic", HullAlgorithm::automatic},
+                             {"quickhull", HullAlgorithm::quickhull},
+                             {"cgal", HullAlgorithm::cgal}});
+  py::class_<ConvexHullOptions>(m, "ConvexHullOptions")
+      .def(py::init<>())
+      .def_readwrite("algorithm", &ConvexHullOptions::algorithm);
   py::class_<ConvexHull>(m, "ConvexHull")
       .def_readonly("mesh", &ConvexHull::mesh)
       .def_readonly("volume", &ConvexHull::volume)
@@ -112,7 +117,9 @@ void bind_core(py::module_& m) {
       .def_readonly("components", &RepairReport::components)
       .def_readonly("dropped_components", &RepairReport::dropped_components)
       .def_readonly("log", &RepairReport::log);
-  py::class_<RepairResult>(m, "RepairResult").def_readonly("meshes", &RepairResult::meshes).def_readonly("report", &RepairResult::report);
+  py::class_<RepairResult>(m, "RepairResult")
+      .def_readonly("meshes", &RepairResult::meshes)
+      .def_readonly("report", &RepairResult::report);
   m.def("repair", &repair, py::arg("mesh"), py::arg("options") = RepairOptions{}, release_gil());
 
   m.def("transformed", &transformed, py::arg("mesh"), py::arg("R"), py::arg("t"), release_gil(), "x' = R x + t");
@@ -142,8 +149,11 @@ void bind_core(py::module_& m) {
   m.def("torus", &torus, py::arg("R"), py::arg("r"), py::arg("nu"), py::arg("nv"));
   m.def("rounded_box", &rounded_box, py::arg("lx"), py::arg("ly"), py::arg("lz"), py::arg("rho"), py::arg("n_arc") = 8);
   named_enum<Platonic>(m, "Platonic",
-                       {{"tetrahedron", Platonic::Tetrahedron}, {"cube", Platonic::Cube}, {"octahedron", Platonic::Octahedron},
-                        {"dodecahedron", Platonic::Dodecahedron}, {"icosahedron", Platonic::Icosahedron}});
+                       {{"tetrahedron", Platonic::Tetrahedron},
+                        {"cube", Platonic::Cube},
+                        {"octahedron", Platonic::Octahedron},
+                        {"dodecahedron", Platonic::Dodecahedron},
+                        {"icosahedron", Platonic::Icosahedron}});
   m.def("platonic", &platonic, py::arg("solid"));
 }
 

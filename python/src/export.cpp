@@ -75,8 +75,8 @@ void bind_export(py::module_& m) {
   m.def("export_targets", &export_targets, py::return_value_policy::reference);
   m.def("export_target", &export_target, py::arg("name"), py::return_value_policy::reference);
   m.def("export_clumps_path", &export_clumps_path, py::arg("path"));
-  m.def("write_export", &write_export, py::arg("target"), py::arg("particles"), py::arg("clumps"), py::arg("path"), py::arg("options"),
-        py::arg("target_options") = ExportTargetOptions{}, release_gil());
+  m.def("write_export", &write_export, py::arg("target"), py::arg("particles"), py::arg("clumps"), py::arg("path"),
+        py::arg("options"), py::arg("target_options") = ExportTargetOptions{}, release_gil());
 
   m.def("read_yade_text_clumps", &read_yade_text_clumps, py::arg("path"), release_gil());
   m.def("read_yade_polyhedra", &read_yade_polyhedra, py::arg("path"), release_gil());

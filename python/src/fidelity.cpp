@@ -46,7 +46,8 @@ void bind_fidelity(py::module_& m) {
       .def_readonly("a_to_b", &HausdorffDistance::a_to_b)
       .def_readonly("b_to_a", &HausdorffDistance::b_to_a)
       .def_readonly("error_bound", &HausdorffDistance::error_bound);
-  m.def("hausdorff_distance", &hausdorff_distance, py::arg("a"), py::arg("b"), py::arg("relative_error") = 1e-4, release_gil());
+  m.def("hausdorff_distance", &hausdorff_distance, py::arg("a"), py::arg("b"), py::arg("relative_error") = 1e-4,
+        release_gil());
 
   py::class_<FidelityOptions>(m, "FidelityOptions")
       .def(py::init<>())
@@ -56,8 +57,10 @@ void bind_fidelity(py::module_& m) {
       .def_readwrite("clump_surface_resolution", &FidelityOptions::clump_surface_resolution);
   py::class_<FidelityLevel> level(m, "FidelityLevel");
   named_enum<FidelityLevel::Kind>(level, "Kind",
-                                  {{"original", FidelityLevel::Kind::Original}, {"hull", FidelityLevel::Kind::ConvexHull},
-                                   {"faces", FidelityLevel::Kind::Faces}, {"spheres", FidelityLevel::Kind::Spheres}});
+                                  {{"original", FidelityLevel::Kind::Original},
+                                   {"hull", FidelityLevel::Kind::ConvexHull},
+                                   {"faces", FidelityLevel::Kind::Faces},
+                                   {"spheres", FidelityLevel::Kind::Spheres}});
   level.def_readonly("kind", &FidelityLevel::kind)
       .def_readonly("method", &FidelityLevel::method)
       .def_readonly("target", &FidelityLevel::target)
@@ -79,16 +82,22 @@ void bind_fidelity(py::module_& m) {
   m.def("fidelity_metric_names", &fidelity_metric_names, py::arg("options") = FidelityOptions{});
 
   py::class_<ShapePoint>(m, "ShapePoint")
-      .def(py::init([](double F, double E, double C, double size) { return ShapePoint{F, E, C, size}; }), py::arg("flatness"),
-           py::arg("elongation"), py::arg("compactness"), py::arg("size") = 0.0)
+      .def(py::init([](double F, double E, double C, double size) {
+             return ShapePoint{F, E, C, size};
+           }),
+           py::arg("flatness"), py::arg("elongation"), py::arg("compactness"), py::arg("size") = 0.0)
       .def_readonly("flatness", &ShapePoint::flatness)
       .def_readonly("elongation", &ShapePoint::elongation)
       .def_readonly("compactness", &ShapePoint::compactness)
       .def_readonly("size", &ShapePoint::size);
   m.def(
-      "shape_point", [](double S, double I, double L) { return shape_point(FormDimensions{S, I, L}); }, py::arg("S"), py::arg("I"),
-      py::arg("L"));
-  m.def("ternary_bin", &ternary_bin, py::arg("flatness"), py::arg("elongation"), py::arg("compactness"), py::arg("bins_per_side"));
+      "shape_point",
+      [](double S, double I, double L) {
+        return shape_point(FormDimensions{S, I, L});
+      },
+      py::arg("S"), py::arg("I"), py::arg("L"));
+  m.def("ternary_bin", &ternary_bin, py::arg("flatness"), py::arg("elongation"), py::arg("compactness"),
+        py::arg("bins_per_side"));
   m.def("ternary_emd", &ternary_emd, py::arg("p"), py::arg("q"), py::arg("bins_per_side"), release_gil());
 }
 

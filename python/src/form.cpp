@@ -38,14 +38,21 @@ void bind_form(py::module_& m) {
 
   m.def("characterise", py::overload_cast<const Mesh&, const CharacteriseOptions&>(&characterise), py::arg("mesh"),
         py::arg("options") = CharacteriseOptions{}, release_gil());
-  m.def("oriented_bounding_box", &oriented_bounding_box, py::arg("mesh"), py::arg("options") = ObbOptions{}, release_gil());
+  m.def("oriented_bounding_box", &oriented_bounding_box, py::arg("mesh"), py::arg("options") = ObbOptions{},
+        release_gil());
   m.def("fit_ellipsoid", &fit_ellipsoid, py::arg("mesh"), py::arg("options") = EllipsoidOptions{}, release_gil());
-  m.def("minimal_bounding_sphere", py::overload_cast<const Mesh&>(&minimal_bounding_sphere), py::arg("mesh"), release_gil());
-  m.def("maximal_inscribed_sphere", &maximal_inscribed_sphere, py::arg("mesh"), py::arg("options") = InscribedOptions{}, release_gil());
+  m.def("minimal_bounding_sphere", py::overload_cast<const Mesh&>(&minimal_bounding_sphere), py::arg("mesh"),
+        release_gil());
+  m.def("maximal_inscribed_sphere", &maximal_inscribed_sphere, py::arg("mesh"), py::arg("options") = InscribedOptions{},
+        release_gil());
   m.def("surface_orientation_tensor", &surface_orientation_tensor, py::arg("mesh"), release_gil());
   m.def(
-      "form_indices", [](double S, double I, double L) { return form_indices(FormDimensions{S, I, L}); }, py::arg("S"), py::arg("I"),
-      py::arg("L"), "Every index of S ≤ I ≤ L; InvalidInputError for unsorted or non-positive dimensions");
+      "form_indices",
+      [](double S, double I, double L) {
+        return form_indices(FormDimensions{S, I, L});
+      },
+      py::arg("S"), py::arg("I"), py::arg("L"),
+      "Every index of S ≤ I ≤ L; InvalidInputError for unsorted or non-positive dimensions");
   m.def("wadell_sphericity", &wadell_sphericity, py::arg("volume"), py::arg("area"));
 }
 

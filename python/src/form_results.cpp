@@ -7,21 +7,40 @@ namespace grainshape::python {
 
 void bind_form_results(py::module_& m) {
   named_enum<ObbMethod>(m, "ObbMethod",
-                        {{"aabb", ObbMethod::Aabb}, {"pca", ObbMethod::Pca}, {"inertia", ObbMethod::Inertia}, {"cgal", ObbMethod::Cgal},
-                         {"min_volume", ObbMethod::MinVolume}, {"min_area", ObbMethod::MinArea}, {"min_edge_sum", ObbMethod::MinEdgeSum}});
-  named_enum<EllipsoidMethod>(m, "EllipsoidMethod",
-                              {{"lsq", EllipsoidMethod::Lsq}, {"inertia", EllipsoidMethod::Inertia}, {"mvee", EllipsoidMethod::Mvee}});
+                        {{"aabb", ObbMethod::Aabb},
+                         {"pca", ObbMethod::Pca},
+                         {"inertia", ObbMethod::Inertia},
+                         {"cgal", ObbMethod::Cgal},
+                         {"min_volume", ObbMethod::MinVolume},
+                         {"min_area", ObbMethod::MinArea},
+                         {"min_edge_sum", ObbMethod::MinEdgeSum}});
+  named_enum<EllipsoidMethod>(
+      m, "EllipsoidMethod",
+      {{"lsq", EllipsoidMethod::Lsq}, {"inertia", EllipsoidMethod::Inertia}, {"mvee", EllipsoidMethod::Mvee}});
   named_enum<InscribedMethod>(m, "InscribedMethod",
-                              {{"auto", InscribedMethod::Auto}, {"chebyshev_lp", InscribedMethod::ChebyshevLp},
+                              {{"auto", InscribedMethod::Auto},
+                               {"chebyshev_lp", InscribedMethod::ChebyshevLp},
                                {"distance_field", InscribedMethod::DistanceField}});
-  named_enum<ZinggClass>(m, "ZinggClass", {{"disc", ZinggClass::Disc}, {"spheroid", ZinggClass::Spheroid}, {"blade", ZinggClass::Blade}, {"rod", ZinggClass::Rod}});
+  named_enum<ZinggClass>(m, "ZinggClass",
+                         {{"disc", ZinggClass::Disc},
+                          {"spheroid", ZinggClass::Spheroid},
+                          {"blade", ZinggClass::Blade},
+                          {"rod", ZinggClass::Rod}});
   named_enum<AngelidakisClass>(m, "AngelidakisClass",
-                               {{"flat", AngelidakisClass::Flat}, {"compact", AngelidakisClass::Compact},
-                                {"bladed", AngelidakisClass::Bladed}, {"elongated", AngelidakisClass::Elongated}});
+                               {{"flat", AngelidakisClass::Flat},
+                                {"compact", AngelidakisClass::Compact},
+                                {"bladed", AngelidakisClass::Bladed},
+                                {"elongated", AngelidakisClass::Elongated}});
   named_enum<SneedFolkClass>(m, "SneedFolkClass",
-                             {{"C", SneedFolkClass::Compact}, {"CP", SneedFolkClass::CompactPlaty}, {"CB", SneedFolkClass::CompactBladed},
-                              {"CE", SneedFolkClass::CompactElongate}, {"P", SneedFolkClass::Platy}, {"B", SneedFolkClass::Bladed},
-                              {"E", SneedFolkClass::Elongate}, {"VP", SneedFolkClass::VeryPlaty}, {"VB", SneedFolkClass::VeryBladed},
+                             {{"C", SneedFolkClass::Compact},
+                              {"CP", SneedFolkClass::CompactPlaty},
+                              {"CB", SneedFolkClass::CompactBladed},
+                              {"CE", SneedFolkClass::CompactElongate},
+                              {"P", SneedFolkClass::Platy},
+                              {"B", SneedFolkClass::Bladed},
+                              {"E", SneedFolkClass::Elongate},
+                              {"VP", SneedFolkClass::VeryPlaty},
+                              {"VB", SneedFolkClass::VeryBladed},
                               {"VE", SneedFolkClass::VeryElongate}});
 
   py::class_<Obb>(m, "Obb", "A box: axes are columns, extents S ≤ I ≤ L along them (form/obb.h)")
@@ -51,8 +70,12 @@ void bind_form_results(py::module_& m) {
       .def_readonly("error", &EllipsoidResult::error)
       .def_property_readonly("ok", &EllipsoidResult::ok);
   py::class_<Sphere>(m, "Sphere").def_readonly("center", &Sphere::center).def_readonly("radius", &Sphere::radius);
-  py::class_<BoundingSphere>(m, "BoundingSphere").def_readonly("sphere", &BoundingSphere::sphere).def_readonly("support", &BoundingSphere::support);
-  py::class_<InscribedSphere>(m, "InscribedSphere").def_readonly("sphere", &InscribedSphere::sphere).def_readonly("method", &InscribedSphere::method);
+  py::class_<BoundingSphere>(m, "BoundingSphere")
+      .def_readonly("sphere", &BoundingSphere::sphere)
+      .def_readonly("support", &BoundingSphere::support);
+  py::class_<InscribedSphere>(m, "InscribedSphere")
+      .def_readonly("sphere", &InscribedSphere::sphere)
+      .def_readonly("method", &InscribedSphere::method);
   py::class_<OrientationTensor>(m, "OrientationTensor")
       .def_readonly("tensor", &OrientationTensor::tensor)
       .def_readonly("eigenvalues", &OrientationTensor::eigenvalues)
@@ -65,7 +88,10 @@ void bind_form_results(py::module_& m) {
   method_result<MethodResult<OrientationTensor>>(m, "OrientationTensorResult");
 
   py::class_<FormDimensions>(m, "FormDimensions")
-      .def(py::init([](double S, double I, double L) { return FormDimensions{S, I, L}; }), py::arg("S"), py::arg("I"), py::arg("L"))
+      .def(py::init([](double S, double I, double L) {
+             return FormDimensions{S, I, L};
+           }),
+           py::arg("S"), py::arg("I"), py::arg("L"))
       .def_readonly("S", &FormDimensions::S)
       .def_readonly("I", &FormDimensions::I)
       .def_readonly("L", &FormDimensions::L);
@@ -97,9 +123,11 @@ void bind_form_results(py::module_& m) {
       .def_readonly("sneed_folk_class", &FormIndices::sneed_folk_class);
 
   py::class_<DimensionSource> source(m, "DimensionSource", "A box or ellipsoid giving S ≤ I ≤ L; str() is its name");
-  named_enum<DimensionSource::Kind>(source, "Kind", {{"box", DimensionSource::Kind::Box}, {"ellipsoid", DimensionSource::Kind::Ellipsoid}});
+  named_enum<DimensionSource::Kind>(
+      source, "Kind", {{"box", DimensionSource::Kind::Box}, {"ellipsoid", DimensionSource::Kind::Ellipsoid}});
   source.def(py::init<>())
-      .def(py::init(&dimension_source_from_string), py::arg("name"), "dimension_source_from_string: 'min_volume', 'lsq', 'ellipsoid_inertia', ...")
+      .def(py::init(&dimension_source_from_string), py::arg("name"),
+           "dimension_source_from_string: 'min_volume', 'lsq', 'ellipsoid_inertia', ...")
       .def_readwrite("kind", &DimensionSource::kind)
       .def_readwrite("box", &DimensionSource::box)
       .def_readwrite("ellipsoid", &DimensionSource::ellipsoid)
@@ -114,7 +142,9 @@ void bind_form_results(py::module_& m) {
       .def_readonly("value", &FormSourceResult::value)
       .def_readonly("error", &FormSourceResult::error)
       .def_property_readonly("ok", &FormSourceResult::ok);
-  py::class_<SkippedQuantity>(m, "SkippedQuantity").def_readonly("quantity", &SkippedQuantity::quantity).def_readonly("reason", &SkippedQuantity::reason);
+  py::class_<SkippedQuantity>(m, "SkippedQuantity")
+      .def_readonly("quantity", &SkippedQuantity::quantity)
+      .def_readonly("reason", &SkippedQuantity::reason);
   py::class_<FormReport>(m, "FormReport", "characterise's result (form/characterise.h)")
       .def_readonly("mass", &FormReport::mass)
       .def_readonly("hull", &FormReport::hull)
@@ -142,7 +172,8 @@ void bind_form_results(py::module_& m) {
               if (f.name == name) return &f;
             return nullptr;
           },
-          py::arg("name"), py::return_value_policy::reference_internal, "The FormSourceResult of that source name, or None");
+          py::arg("name"), py::return_value_policy::reference_internal,
+          "The FormSourceResult of that source name, or None");
 }
 
 } // namespace grainshape::python

@@ -11,14 +11,20 @@ namespace grainshape::python {
 void bind_imaging(py::module_& m) {
   using namespace grainshape::imaging;
   named_enum<InputKind>(m, "InputKind",
-                        {{"mesh", InputKind::Mesh}, {"image", InputKind::Image}, {"tet_mesh", InputKind::TetMesh},
+                        {{"mesh", InputKind::Mesh},
+                         {"image", InputKind::Image},
+                         {"tet_mesh", InputKind::TetMesh},
                          {"point_cloud", InputKind::PointCloud}});
   m.def("input_kind", &input_kind, py::arg("path"));
-  named_enum<SurfaceMethod>(m, "SurfaceMethod", {{"smooth", SurfaceMethod::Smooth}, {"thin_plate", SurfaceMethod::ThinPlate},
-                                                 {"staircase", SurfaceMethod::Staircase}});
-  named_enum<ReconstructionMethod>(m, "ReconstructionMethod",
-                                   {{"advancing_front", ReconstructionMethod::AdvancingFront}, {"hull", ReconstructionMethod::ConvexHull}});
-  named_enum<XyzNormals>(m, "XyzNormals", {{"auto", XyzNormals::Auto}, {"none", XyzNormals::None}, {"columns", XyzNormals::Columns}});
+  named_enum<SurfaceMethod>(m, "SurfaceMethod",
+                            {{"smooth", SurfaceMethod::Smooth},
+                             {"thin_plate", SurfaceMethod::ThinPlate},
+                             {"staircase", SurfaceMethod::Staircase}});
+  named_enum<ReconstructionMethod>(
+      m, "ReconstructionMethod",
+      {{"advancing_front", ReconstructionMethod::AdvancingFront}, {"hull", ReconstructionMethod::ConvexHull}});
+  named_enum<XyzNormals>(m, "XyzNormals",
+                         {{"auto", XyzNormals::Auto}, {"none", XyzNormals::None}, {"columns", XyzNormals::Columns}});
 
   py::class_<SmoothSurfaceOptions>(m, "SmoothSurfaceOptions")
       .def(py::init<>())
@@ -97,12 +103,13 @@ void bind_imaging(py::module_& m) {
   // A labelled image held in numpy: labels[z, y, x] (C order, so x is fastest, as LabelImage stores it).
   m.def(
       "label_particles",
-      [](const py::handle& array, const Eigen::Vector3d& voxel_size, const Eigen::Vector3d& origin, const std::string& source,
-         const LabelSurfaceOptions& options) {
+      [](const py::handle& array, const Eigen::Vector3d& voxel_size, const Eigen::Vector3d& origin,
+         const std::string& source, const LabelSurfaceOptions& options) {
         const py::array a = py::array::ensure(array);
         if (!a || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u') || a.ndim() != 3)
           throw InvalidInputError("labels: expected a 3-D array of integer labels indexed [z, y, x]");
-        if (!(a.flags() & py::array::c_style)) throw InvalidInputError("labels: array is not C-contiguous; pass numpy.ascontiguousarray(labels)");
+        if (!(a.flags() & py::array::c_style))
+          throw InvalidInputError("labels: array is not C-contiguous; pass numpy.ascontiguousarray(labels)");
         const auto d = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(a);
         LabelImage image;
         image.dims = {d.shape(2), d.shape(1), d.shape(0)};
@@ -119,7 +126,8 @@ void bind_imaging(py::module_& m) {
         py::gil_scoped_release release;
         return label_particles(image, source, options);
       },
-      py::arg("labels"), py::arg("voxel_size"), py::arg("origin"), py::arg("source"), py::arg("options") = LabelSurfaceOptions{},
+      py::arg("labels"), py::arg("voxel_size"), py::arg("origin"), py::arg("source"),
+      py::arg("options") = LabelSurfaceOptions{},
       "label_particles (imaging/label_surfaces.h) of a numpy label array [z, y, x]: one particle per label");
 }
 

@@ -19,9 +19,11 @@ void bind_exceptions(py::module_& m) {
                                   "Something unusable was passed (empty mesh, NaN coordinates, bad option value).");
   static PyObject* io = make("IOError", py::make_tuple(py::handle(error), py::handle(PyExc_OSError)),
                              "A file could not be read or written, or its content is malformed.");
-  static PyObject* topology = make("TopologyError", error,
-                                   "The mesh's connectivity does not allow the operation (open, non-manifold, inconsistently oriented).");
-  static PyObject* solver = make("SolverError", error, "A numerical method failed (no convergence, degenerate configuration).");
+  static PyObject* topology =
+      make("TopologyError", error,
+           "The mesh's connectivity does not allow the operation (open, non-manifold, inconsistently oriented).");
+  static PyObject* solver =
+      make("SolverError", error, "A numerical method failed (no convergence, degenerate configuration).");
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -53,15 +55,18 @@ PYBIND11_MODULE(_grainshape, m) {
   bind_form(form);
   py::module_ roundness = m.def_submodule("roundness", "roundness module: curvature, roundness, angularity");
   bind_roundness(roundness);
-  py::module_ roughness = m.def_submodule("roughness", "roughness module: ISO chain on height maps and profiles, particle roughness");
+  py::module_ roughness =
+      m.def_submodule("roughness", "roughness module: ISO chain on height maps and profiles, particle roughness");
   bind_roughness(roughness);
   py::module_ clump = m.def_submodule("clump", "clump module: sphere clumps and their exact union properties");
   bind_clump(clump);
   py::module_ exp = m.def_submodule("export", "export module: DEM/FEM export targets");
   bind_export(exp);
-  py::module_ imaging = m.def_submodule("imaging", "imaging module: any particle input (images, tet meshes, point clouds)");
+  py::module_ imaging =
+      m.def_submodule("imaging", "imaging module: any particle input (images, tet meshes, point clouds)");
   bind_imaging(imaging);
-  py::module_ fidelity = m.def_submodule("fidelity", "fidelity module: decimation, Hausdorff distance, shape distributions");
+  py::module_ fidelity =
+      m.def_submodule("fidelity", "fidelity module: decimation, Hausdorff distance, shape distributions");
   bind_fidelity(fidelity);
   py::module_ analysis = m.def_submodule("analysis", "analysis module: the per-particle pipeline and its JSON");
   bind_analysis(analysis);

@@ -21,8 +21,10 @@ py::array_t<double> heights(const py::handle& h, int ndim) {
   if (!a || (a.dtype().kind() != 'f' && a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
     throw InvalidInputError("z: expected an array of real heights");
   if (a.ndim() != ndim)
-    throw InvalidInputError("z: expected a " + std::to_string(ndim) + "-D array, got " + std::to_string(a.ndim()) + "-D");
-  if (!(a.flags() & py::array::c_style)) throw InvalidInputError("z: array is not C-contiguous; pass numpy.ascontiguousarray(z)");
+    throw InvalidInputError("z: expected a " + std::to_string(ndim) + "-D array, got " + std::to_string(a.ndim()) +
+                            "-D");
+  if (!(a.flags() & py::array::c_style))
+    throw InvalidInputError("z: array is not C-contiguous; pass numpy.ascontiguousarray(z)");
   return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
 }
 
@@ -57,7 +59,8 @@ Profile make_profile(const py::handle& z, double dx, double x0, std::string unit
   p.units = std::move(units);
   if (!valid.is_none()) {
     const auto v = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(valid);
-    if (!v || v.ndim() != 1 || v.shape(0) != a.shape(0)) throw InvalidInputError("valid: expected a boolean array of the shape of z");
+    if (!v || v.ndim() != 1 || v.shape(0) != a.shape(0))
+      throw InvalidInputError("valid: expected a boolean array of the shape of z");
     p.valid = Eigen::Map<const Eigen::Array<bool, Eigen::Dynamic, 1>>(v.data(), v.shape(0));
   } else if (!p.z.allFinite()) {
     p.valid = p.z.array().isFinite();
@@ -69,14 +72,16 @@ Profile make_profile(const py::handle& z, double dx, double x0, std::string unit
 } // namespace
 
 void bind_roughness(py::module_& m) {
-  py::class_<HeightMap>(m, "HeightMap", "z[i, j] at x = x0 + j·dx, y = y0 + i·dy (roughness/height_map.h); NaN = missing")
-      .def(py::init(&make_map), py::arg("z"), py::arg("dx") = 1.0, py::arg("dy") = py::none(), py::arg("x0") = 0.0, py::arg("y0") = 0.0,
-           py::arg("units") = "m", py::arg("valid") = py::none())
+  py::class_<HeightMap>(m, "HeightMap",
+                        "z[i, j] at x = x0 + j·dx, y = y0 + i·dy (roughness/height_map.h); NaN = missing")
+      .def(py::init(&make_map), py::arg("z"), py::arg("dx") = 1.0, py::arg("dy") = py::none(), py::arg("x0") = 0.0,
+           py::arg("y0") = 0.0, py::arg("units") = "m", py::arg("valid") = py::none())
       .def_readonly("z", &HeightMap::z)
-      .def_property_readonly("valid", [](const HeightMap& h) -> py::object {
-        if (!h.has_mask()) return py::none();
-        return py::cast(h.valid);
-      })
+      .def_property_readonly("valid",
+                             [](const HeightMap& h) -> py::object {
+                               if (!h.has_mask()) return py::none();
+                               return py::cast(h.valid);
+                             })
       .def_readonly("dx", &HeightMap::dx)
       .def_readonly("dy", &HeightMap::dy)
       .def_readonly("x0", &HeightMap::x0)
@@ -91,14 +96,22 @@ void bind_roughness(py::module_& m) {
       .def_readonly("units", &Profile::units);
 
   named_enum<FormType>(m, "FormType",
-                       {{"none", FormType::None}, {"mean", FormType::Mean}, {"plane", FormType::Plane},
-                        {"polynomial", FormType::Polynomial}, {"sphere", FormType::Sphere}, {"cylinder", FormType::Cylinder}});
-  named_enum<FilterEdge>(m, "FilterEdge", {{"renormalise", FilterEdge::Renormalise}, {"periodic", FilterEdge::Periodic}});
+                       {{"none", FormType::None},
+                        {"mean", FormType::Mean},
+                        {"plane", FormType::Plane},
+                        {"polynomial", FormType::Polynomial},
+                        {"sphere", FormType::Sphere},
+                        {"cylinder", FormType::Cylinder}});
+  named_enum<FilterEdge>(m, "FilterEdge",
+                         {{"renormalise", FilterEdge::Renormalise}, {"periodic", FilterEdge::Periodic}});
   named_enum<SlopeScheme>(m, "SlopeScheme",
-                          {{"forward", SlopeScheme::Forward}, {"forward_common_grid", SlopeScheme::ForwardCommonGrid},
-                           {"central", SlopeScheme::Central}, {"shape_normalisation", SlopeScheme::ShapeNormalisation}});
+                          {{"forward", SlopeScheme::Forward},
+                           {"forward_common_grid", SlopeScheme::ForwardCommonGrid},
+                           {"central", SlopeScheme::Central},
+                           {"shape_normalisation", SlopeScheme::ShapeNormalisation}});
   named_enum<ProfileSlopeScheme>(m, "ProfileSlopeScheme",
-                                 {{"forward", ProfileSlopeScheme::Forward}, {"central", ProfileSlopeScheme::Central},
+                                 {{"forward", ProfileSlopeScheme::Forward},
+                                  {"central", ProfileSlopeScheme::Central},
                                   {"seven_point", ProfileSlopeScheme::SevenPoint}});
   py::class_<FormOptions>(m, "FormOptions")
       .def(py::init<>())
@@ -182,13 +195,15 @@ void bind_roughness(py::module_& m) {
       .def_readonly("robust_summary", &ProfileRoughness::robust_summary)
       .def_readonly("weights", &ProfileRoughness::weights)
       .def_readonly("parameters", &ProfileRoughness::parameters);
-  m.def("roughness_chain", py::overload_cast<const HeightMap&, const RoughnessChainOptions&>(&roughness_chain), py::arg("map"),
-        py::arg("options") = RoughnessChainOptions{}, release_gil());
-  m.def("roughness_chain", py::overload_cast<const Profile&, const RoughnessChainOptions&>(&roughness_chain), py::arg("profile"),
-        py::arg("options") = RoughnessChainOptions{}, release_gil());
-  m.def("read_surface", &read_surface, py::arg("path"), release_gil(), "read_surface (roughness/surface_io.h): a HeightMap or a Profile");
+  m.def("roughness_chain", py::overload_cast<const HeightMap&, const RoughnessChainOptions&>(&roughness_chain),
+        py::arg("map"), py::arg("options") = RoughnessChainOptions{}, release_gil());
+  m.def("roughness_chain", py::overload_cast<const Profile&, const RoughnessChainOptions&>(&roughness_chain),
+        py::arg("profile"), py::arg("options") = RoughnessChainOptions{}, release_gil());
+  m.def("read_surface", &read_surface, py::arg("path"), release_gil(),
+        "read_surface (roughness/surface_io.h): a HeightMap or a Profile");
   m.def("areal_parameters", &areal_parameters, py::arg("map"), py::arg("options") = ArealOptions{}, release_gil());
-  m.def("profile_parameters", &profile_parameters, py::arg("profile"), py::arg("options") = ProfileOptions{}, release_gil());
+  m.def("profile_parameters", &profile_parameters, py::arg("profile"), py::arg("options") = ProfileOptions{},
+        release_gil());
 
   py::class_<PatchRoughness>(m, "PatchRoughness")
       .def_readonly("centre_vertex", &PatchRoughness::centre_vertex)

@@ -10,7 +10,8 @@
 namespace grainshape::python {
 
 void bind_roundness(py::module_& m) {
-  named_enum<CurvatureEstimator>(m, "CurvatureEstimator", {{"meyer", CurvatureEstimator::Meyer}, {"jet", CurvatureEstimator::Jet}});
+  named_enum<CurvatureEstimator>(m, "CurvatureEstimator",
+                                 {{"meyer", CurvatureEstimator::Meyer}, {"jet", CurvatureEstimator::Jet}});
   py::class_<CurvatureOptions>(m, "CurvatureOptions")
       .def(py::init<>())
       .def_readwrite("estimator", &CurvatureOptions::estimator)
@@ -47,7 +48,8 @@ void bind_roundness(py::module_& m) {
       .def_readonly("total_K", &CurvatureSummary::total_K)
       .def_readonly("total_H", &CurvatureSummary::total_H)
       .def_readonly("area", &CurvatureSummary::area);
-  m.def("compute_curvature", &compute_curvature, py::arg("mesh"), py::arg("options") = CurvatureOptions{}, release_gil());
+  m.def("compute_curvature", &compute_curvature, py::arg("mesh"), py::arg("options") = CurvatureOptions{},
+        release_gil());
   m.def("summarise", &summarise, py::arg("curvature"), release_gil());
 
   py::class_<RoundnessOptions>(m, "RoundnessOptions")
@@ -67,9 +69,10 @@ void bind_roundness(py::module_& m) {
       .def_readonly("corners", &Roundness::corners)
       .def_readonly("wadell", &Roundness::wadell)
       .def_readonly("wentworth", &Roundness::wentworth);
-  m.def("roundness", &roundness, py::arg("mesh"), py::arg("curvature"), py::arg("options") = RoundnessOptions{}, release_gil());
-  m.def("kong_fonseca_angularity", &kong_fonseca_angularity, py::arg("mesh"), py::arg("curvature"), py::arg("inscribed_radius"),
-        py::arg("tolerance") = 0.05, release_gil());
+  m.def("roundness", &roundness, py::arg("mesh"), py::arg("curvature"), py::arg("options") = RoundnessOptions{},
+        release_gil());
+  m.def("kong_fonseca_angularity", &kong_fonseca_angularity, py::arg("mesh"), py::arg("curvature"),
+        py::arg("inscribed_radius"), py::arg("tolerance") = 0.05, release_gil());
 
   py::class_<HarknessZervosOptions>(m, "HarknessZervosOptions")
       .def(py::init<>())
@@ -81,8 +84,8 @@ void bind_roundness(py::module_& m) {
       .def_readonly("overlap_volume", &HarknessZervosAngularity::overlap_volume)
       .def_readonly("ellipsoid_volume", &HarknessZervosAngularity::ellipsoid_volume)
       .def_readonly("ellipsoid", &HarknessZervosAngularity::ellipsoid);
-  m.def("harkness_zervos_angularity", &harkness_zervos_angularity, py::arg("mesh"), py::arg("options") = HarknessZervosOptions{},
-        release_gil());
+  m.def("harkness_zervos_angularity", &harkness_zervos_angularity, py::arg("mesh"),
+        py::arg("options") = HarknessZervosOptions{}, release_gil());
   m.def("intersection_volume", &intersection_volume, py::arg("a"), py::arg("b"), release_gil());
 
   method_result<MethodResult<Curvature>>(m, "CurvatureResult");
