@@ -72,6 +72,17 @@ Profile make_profile(const py::handle& z, double dx, double x0, std::string unit
 } // namespace
 
 void bind_roughness(py::module_& m) {
+  py::class_<SurfaceMetadata>(m, "SurfaceMetadata", "where a height map or profile came from (roughness/height_map.h)")
+      .def_readonly("format", &SurfaceMetadata::format)
+      .def_readonly("vendor", &SurfaceMetadata::vendor)
+      .def_readonly("instrument", &SurfaceMetadata::instrument)
+      .def_readonly("software", &SurfaceMetadata::software)
+      .def_readonly("date", &SurfaceMetadata::date)
+      .def_readonly("channel", &SurfaceMetadata::channel)
+      .def_readonly("channel_index", &SurfaceMetadata::channel_index)
+      .def_readonly("channels", &SurfaceMetadata::channels)
+      .def_readonly("comment", &SurfaceMetadata::comment)
+      .def_readonly("value_unit", &SurfaceMetadata::value_unit);
   py::class_<HeightMap>(m, "HeightMap",
                         "z[i, j] at x = x0 + j·dx, y = y0 + i·dy (roughness/height_map.h); NaN = missing")
       .def(py::init(&make_map), py::arg("z"), py::arg("dx") = 1.0, py::arg("dy") = py::none(), py::arg("x0") = 0.0,
@@ -82,6 +93,7 @@ void bind_roughness(py::module_& m) {
                                if (!h.has_mask()) return py::none();
                                return py::cast(h.valid);
                              })
+      .def_readonly("metadata", &HeightMap::metadata)
       .def_readonly("dx", &HeightMap::dx)
       .def_readonly("dy", &HeightMap::dy)
       .def_readonly("x0", &HeightMap::x0)
@@ -93,7 +105,8 @@ void bind_roughness(py::module_& m) {
       .def_readonly("z", &Profile::z)
       .def_readonly("dx", &Profile::dx)
       .def_readonly("x0", &Profile::x0)
-      .def_readonly("units", &Profile::units);
+      .def_readonly("units", &Profile::units)
+      .def_readonly("metadata", &Profile::metadata);
 
   named_enum<FormType>(m, "FormType",
                        {{"none", FormType::None},
@@ -199,8 +212,20 @@ void bind_roughness(py::module_& m) {
         py::arg("map"), py::arg("options") = RoughnessChainOptions{}, release_gil());
   m.def("roughness_chain", py::overload_cast<const Profile&, const RoughnessChainOptions&>(&roughness_chain),
         py::arg("profile"), py::arg("options") = RoughnessChainOptions{}, release_gil());
-  m.def("read_surface", &read_surface, py::arg("path"), release_gil(),
-        "read_surface (roughness/surface_io.h): a HeightMap or a Profile");
+  m.def(
+      "read_surface",
+      [](const std::string& path, const std::string& channel, double dx, double dy, const std::string& units) {
+        SurfaceReadOptions o;
+        o.channel = channel;
+        o.dx = dx;
+        o.dy = dy;
+        o.units = units;
+        return read_surface(path, o);
+      },
+      py::arg("path"), py::arg("channel") = "", py::arg("dx") = 0.0, py::arg("dy") = 0.0, py::arg("units") = "",
+      release_gil(),
+      "read_surface (roughness/surface_io.h): a HeightMap or a Profile; channel of a multi-channel file (name or "
+      "index), steps and unit of plain text matrices");
   m.def("areal_parameters", &areal_parameters, py::arg("map"), py::arg("options") = ArealOptions{}, release_gil());
   m.def("profile_parameters", &profile_parameters, py::arg("profile"), py::arg("options") = ProfileOptions{},
         release_gil());

@@ -84,4 +84,5 @@ def test_export_meshes_to_vtk_and_polyhedra(tmp_path):
 
 def test_every_target_is_listed():
     names = [t.name for t in gs.export_targets()]
-    assert names[:2] == ["yade-clumps", "yade-polyhedra"] and "vtk" in names and len(names) == 14
+    assert names[:2] == ["yade-clumps", "yade-polyhedra"] and "vtk" in names and "yade-levelset" in names
+    assert len(names) == 15 and len(set(names)) == 15

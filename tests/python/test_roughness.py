@@ -61,3 +61,19 @@ def test_height_map_errors():
         gs.roughness_chain(np.zeros((10, 10)), dx=-1.0)
     with pytest.raises(gs.InvalidInputError, match="FormType: unknown name 'quartic'"):
         gs.roughness_chain(np.zeros((10, 10)), form="quartic")
+
+
+def test_instrument_file_with_metadata():
+    # Gwyddion's text export (tests/data/roughness/formats): 3 x 4 heights over 12.34 µm x 5678.9 nm, its
+    # channel name kept (the values SurfaceTopography's tests state); a channel the file lacks is an IOError.
+    import os
+    path = os.path.join(os.path.dirname(__file__), "..", "data", "roughness", "formats", "gwyddion-export-english.txt")
+    m = gs.roughness.read_surface(path)
+    assert m.z.shape == (4, 3)
+    assert m.dx * 3 == pytest.approx(12.34e-6, rel=1e-12)
+    assert m.dy * 4 == pytest.approx(5678.9e-9, rel=1e-12)
+    assert m.z[1, 2] == -6
+    assert m.metadata.channel == "My Channel Name"
+    assert m.metadata.format == "Gwyddion text export"
+    with pytest.raises(OSError):
+        gs.roughness.read_surface(path, channel="no such channel")
