@@ -1,5 +1,7 @@
 #include "report_html.h"
 
+#include "svg_chart.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -9,17 +11,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
+std::string escape(const std::string& s) { return xml_escape(s); }
 
 std::string cell(const Json& v) {
   if (v.is_null()) return "";

@@ -1,5 +1,7 @@
 #include "sample_plots.h"
 
+#include "svg_chart.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,27 +11,9 @@
 namespace grainshape::cli {
 namespace {
 
-std::string f1(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
-
-const char* const kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-const char* colour(std::size_t i) { return kColours[i % 10]; }
+std::string f1(double v) { return svg_coordinate(v); }
+std::string escape(const std::string& s) { return xml_escape(s); }
+const char* colour(std::size_t i) { return chart_colour(i); }
 
 std::string header(double w, double h, const std::string& title) {
   std::ostringstream s;

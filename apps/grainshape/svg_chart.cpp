@@ -7,13 +7,34 @@
 #include <sstream>
 
 namespace grainshape::cli {
-namespace {
 
-std::string fmt(double v) {
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (const char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string svg_coordinate(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f", v);
   return b;
 }
+
+const char* chart_colour(std::size_t i) {
+  static const char* const colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                        "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return colours[i % 10];
+}
+
+namespace {
+
+std::string fmt(double v) { return svg_coordinate(v); }
 
 std::string tick(double v) {
   char b[32];
@@ -21,19 +42,8 @@ std::string tick(double v) {
   return b;
 }
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
+std::string escape(const std::string& s) { return xml_escape(s); }
 
-const char* const kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
 } // namespace
 
@@ -89,7 +99,7 @@ std::string to_svg(const LineChart& c) {
     << escape(c.y_label) << "</text>\n";
   for (std::size_t k = 0; k < c.series.size(); ++k) {
     const ChartSeries& s = c.series[k];
-    const char* colour = kColours[k % (sizeof(kColours) / sizeof(kColours[0]))];
+    const char* colour = chart_colour(k);
     std::string path;
     bool pen = false;
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {

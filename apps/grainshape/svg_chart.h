@@ -3,6 +3,7 @@
 /// A small, dependency-free line-chart writer for the CLI's charts (deterministic text: fixed number
 /// formatting, series in the given order).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@ struct LineChart {
   bool log_x = false;
   std::vector<ChartSeries> series;
 };
+
+/// Text for SVG/HTML: <, >, & and " escaped.
+std::string xml_escape(const std::string& s);
+/// A coordinate with one decimal ("%.1f").
+std::string svg_coordinate(double v);
+/// The i-th colour of the charts' palette (matplotlib's "tab10", repeating).
+const char* chart_colour(std::size_t i);
 
 /// The chart as an SVG document (800×500 px).
 std::string to_svg(const LineChart& chart);
