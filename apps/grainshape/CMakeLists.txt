@@ -1,44 +1,14 @@
 # The tool is a thin shell over the whole library: it needs every module (GRAINSHAPE_MODULES at its default).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(grainshape_cli main.cpp commands.cpp info_command.cpp convert_command.cpp sample_run.cpp report_command.cpp report_html.cpp sample_plots.cpp svg_chart.cpp inputs.cpp convert_particles.cpp)
+add_executable(grainshape_cli main.cpp commands.cpp info_command.cpp convert_command.cpp convert_particles.cpp inputs.cpp
+  sample_run.cpp report_command.cpp report_html.cpp sample_plots.cpp svg_chart.cpp
+  roughness_command.cpp clump_command.cpp export_command.cpp fidelity_command.cpp)
 set_target_properties(grainshape_cli PROPERTIES OUTPUT_NAME grainshape RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_options(grainshape_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(grainshape_cli PRIVATE grainshape::core grainshape::form grainshape::analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
-# roughness module: the `roughness` subcommand when the module is built.
-if(TARGET grainshape::roughness)
-  target_sources(grainshape_cli PRIVATE roughness_command.cpp)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::roughness)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_ROUGHNESS)
-endif()
-# clump module: the `clump` subcommand when the module is built.
-if(TARGET grainshape::clump)
-  target_sources(grainshape_cli PRIVATE clump_command.cpp)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::clump)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_CLUMP)
-endif()
-# export module: the `export` subcommand and `convert --to` when the module is built.
-if(TARGET grainshape::export)
-  target_sources(grainshape_cli PRIVATE export_command.cpp)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::export)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_EXPORT)
-endif()
-# fidelity module: the `fidelity` subcommand when the module is built.
-if(TARGET grainshape::fidelity)
-  target_sources(grainshape_cli PRIVATE fidelity_command.cpp)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::fidelity)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_FIDELITY)
-endif()
-# roundness module: "curvature" and "roundness" in `characterise`.
-if(TARGET grainshape::roundness)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::roundness)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_ROUNDNESS)
-endif()
-# imaging module: labelled images, tetrahedral meshes and point clouds as inputs (inputs.cpp).
-if(TARGET grainshape::imaging)
-  target_link_libraries(grainshape_cli PRIVATE grainshape::imaging)
-  target_compile_definitions(grainshape_cli PRIVATE GRAINSHAPE_HAVE_IMAGING)
-endif()
+target_link_libraries(grainshape_cli PRIVATE grainshape::core grainshape::form grainshape::roundness grainshape::roughness
+  grainshape::clump grainshape::export grainshape::imaging grainshape::fidelity grainshape::analysis
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 grainshape_sanitize(grainshape_cli)
 install(TARGETS grainshape_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -61,7 +61,6 @@ void warn_float_rounding(const std::string& path, const Mesh& mesh) {
 } // namespace
 
 int run_convert(const ConvertOptions& options) {
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module: height data to X3P
   if (is_height_data(options.input) || !options.channel.empty()) {
     std::string ext = std::filesystem::path(options.output).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -71,7 +70,6 @@ int run_convert(const ConvertOptions& options) {
     }
     return run_convert_surface(options.input, options.output, options.channel);
   }
-#endif
   if (input_kind(options.input) != InputKind::Mesh) return run_convert_particles(options);
   Mesh mesh;
   std::string note;
@@ -143,9 +141,7 @@ int run_formats() {
   print(header);
   for (const auto& r : rows) print(r);
   std::cout << std::flush;
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   print_surface_formats();
-#endif
   return exit_success;
 }
 

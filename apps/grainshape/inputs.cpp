@@ -3,9 +3,7 @@
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
 #include "grainshape/core/remove_unreferenced.h"
-#ifdef GRAINSHAPE_HAVE_IMAGING // labelled images, tetrahedral meshes, point clouds (docs/imaging.md)
 #include "grainshape/imaging/load_particles.h"
-#endif
 
 #include <cmath>
 #include <exception>
@@ -20,7 +18,6 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-#ifdef GRAINSHAPE_HAVE_IMAGING
 Json vec3(const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 // The JSON entry of each particle's provenance (docs/cli.md), from imaging::load_particles' typed one.
@@ -94,23 +91,16 @@ imaging::LoadParticlesOptions library_options(const InputOptions& o) {
   r.remove_isolated_vertices = o.drop_isolated_vertices;
   return r;
 }
-#endif
 
 } // namespace
 
 InputKind input_kind(const std::string& path) {
-#ifdef GRAINSHAPE_HAVE_IMAGING
   return static_cast<InputKind>(imaging::input_kind(path));
-#else
-  (void)path;
-  return InputKind::Mesh;
-#endif
 }
 
 LoadedInput load_input(const std::string& path, const InputOptions& options) {
   LoadedInput out;
   std::vector<std::int64_t> isolated;
-#ifdef GRAINSHAPE_HAVE_IMAGING
   imaging::ParticleInput in;
   try {
     in = imaging::load_particles(path, library_options(options));
@@ -128,24 +118,6 @@ LoadedInput load_input(const std::string& path, const InputOptions& options) {
     if (in.kind == imaging::InputKind::Mesh) continue;
     out.info.push_back(info_json(in.info[i], out.particles[i].name));
   }
-#else
-  try {
-    std::vector<std::string> warnings;
-    ReadOptions read;
-    read.warnings = &warnings;
-    out.particles = read_particles(path, read);
-    print_read_warnings(warnings);
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    if (m.rfind(path, 0) == 0) throw;
-    throw IOError(path + ": " + m);
-  }
-  if (out.particles.empty()) throw IOError(path + ": no particles in file");
-  for (Particle& p : out.particles) {
-    if (p.source.empty()) p.source = path;
-    isolated.push_back(options.drop_isolated_vertices ? remove_unreferenced(p.mesh) : 0);
-  }
-#endif
   for (std::size_t i = 0; i < out.particles.size(); ++i) {
     const std::int64_t n = isolated[i];
     const Particle& p = out.particles[i];
@@ -190,7 +162,6 @@ CLI::Validator finite_range(double lo, double hi, bool lo_open, bool hi_open) {
 
 void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_size_flag,
                        const std::string& surface_flag) {
-#ifdef GRAINSHAPE_HAVE_IMAGING
   cmd->add_option_function<std::vector<double>>(
          voxel_size_flag,
          [&o, voxel_size_flag](const std::vector<double>& v) {
@@ -227,12 +198,6 @@ void add_input_options(CLI::App* cmd, InputOptions& o, const std::string& voxel_
             return "expected auto, none or a column number 1..1000, got '" + s + "'";
           },
           "auto|none|COLUMN"));
-#else
-  (void)cmd;
-  (void)o;
-  (void)voxel_size_flag;
-  (void)surface_flag;
-#endif
 }
 
 } // namespace grainshape::cli

@@ -11,8 +11,8 @@
 /// | tetrahedral mesh | .msh .inp .vtk .vtu | one per body (region, then connected part) | "tet_mesh" |
 /// | point cloud | .xyz .pwn, .ply without faces | one, the reconstructed surface | "point_cloud" |
 ///
-/// Images, tetrahedral meshes and point clouds need the imaging module; without it every path is read
-/// as a surface mesh. The JSON entries are documented in docs/cli.md.
+/// Images, tetrahedral meshes and point clouds are read by the imaging module (load_particles.h). The JSON
+/// entries are documented in docs/cli.md.
 ///
 /// Usage (e.g. in a new command):
 /// ```
@@ -70,8 +70,7 @@ struct LoadedInput {
 LoadedInput load_input(const std::string& path, const InputOptions& options);
 
 /// Registers --voxel-size (or `voxel_size_flag`, e.g. "--image-voxel-size" where --voxel-size is taken),
-/// --min-voxels, --labels, --surface (or `surface_flag`), --reconstruction and --neighbours on `cmd` (only when the imaging module is
-/// built).
+/// --min-voxels, --labels, --surface (or `surface_flag`), --reconstruction and --neighbours on `cmd`.
 void add_input_options(CLI::App* cmd, InputOptions& options, const std::string& voxel_size_flag = "--voxel-size",
                        const std::string& surface_flag = "--surface");
 

@@ -2,18 +2,10 @@
 #include "commands.h"
 #include "report_command.h"
 #include "inputs.h"
-#ifdef GRAINSHAPE_HAVE_CLUMP // clump module
 #include "clump_command.h"
-#endif
-#ifdef GRAINSHAPE_HAVE_EXPORT // export module
 #include "export_command.h"
-#endif
-#ifdef GRAINSHAPE_HAVE_FIDELITY // fidelity module
 #include "fidelity_command.h"
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
 #include "roughness_command.h"
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -103,7 +95,6 @@ int run(int argc, char** argv) {
                      "Skip the maximal inscribed sphere (costly for non-convex particles)");
   char_cmd->add_flag("--no-orientation-tensor", no_tensor, "Skip the surface orientation tensor");
   char_cmd->add_option("--csv", characterise.csv_path, "Also write one CSV row per particle to this file");
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
   bool no_roundness = false;
   char_cmd->add_option("--curvature", characterise.roundness.estimator, "Curvature estimator: jet (default), meyer")
       ->check(CLI::IsMember({"jet", "meyer"}));
@@ -114,8 +105,6 @@ int run(int argc, char** argv) {
                    "Ellipsoid of the Harkness-Zervos angularity: inertia (default), lsq, mvee")
       ->check(CLI::IsMember({"inertia", "lsq", "mvee"}));
   char_cmd->add_flag("--no-roundness", no_roundness, "Skip curvature, roundness and angularity");
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   char_cmd
       ->add_option("--roughness-patch", characterise.roughness_patch,
                    "Add area-weighted roughness (Sa ... Sdr) over surface patches of this radius (mesh length units)")
@@ -124,7 +113,6 @@ int run(int argc, char** argv) {
       ->add_option("--roughness-lc", characterise.roughness_cutoff,
                    "Cut-off of the smoothed reference surface for --roughness-patch (default: the patch radius)")
       ->check(finite_positive());
-#endif
 
   ReportOptions report;
   CLI::App* report_cmd = app.add_subcommand(
@@ -155,29 +143,19 @@ int run(int argc, char** argv) {
                           "Images, tetrahedral meshes, point clouds: format of the meshes written into the output "
                           "folder: ply (default), stl, obj")
       ->check(CLI::IsMember({"ply", "stl", "obj"}));
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   convert_cmd->add_option("--channel", convert.channel,
                           "Height data: channel of a multi-channel file (name or index) to write as X3P");
-#endif
 
   CLI::App* formats_cmd = app.add_subcommand("formats", "List the supported file formats");
-#ifdef GRAINSHAPE_HAVE_CLUMP // clump module
   ClumpCommandOptions clump;
   CLI::App* clump_cmd = add_clump_command(app, clump);
-#endif
-#ifdef GRAINSHAPE_HAVE_EXPORT // export module
   ExportCommandOptions export_options, convert_export;
   CLI::App* export_cmd = add_export_command(app, export_options);
   add_convert_export_options(convert_cmd, convert_export);
-#endif
-#ifdef GRAINSHAPE_HAVE_FIDELITY // fidelity module
   FidelityCommandOptions fidelity;
   CLI::App* fidelity_cmd = add_fidelity_command(app, fidelity);
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   RoughnessCommandOptions roughness;
   CLI::App* roughness_cmd = add_roughness_command(app, roughness);
-#endif
 
   try {
     app.parse(argc, argv);
@@ -201,32 +179,18 @@ int run(int argc, char** argv) {
     characterise.bounding_sphere = !no_bounding;
     characterise.inscribed_sphere = !no_inscribed;
     characterise.orientation_tensor = !no_tensor;
-#ifdef GRAINSHAPE_HAVE_ROUNDNESS // roundness module
     characterise.roundness.enabled = !no_roundness;
-#else
-    characterise.roundness.enabled = false;
-#endif
     return run_characterise(characterise);
   }
-#ifdef GRAINSHAPE_HAVE_CLUMP // clump module
   if (clump_cmd->parsed()) return run_clump(clump);
-#endif
-#ifdef GRAINSHAPE_HAVE_EXPORT // export module
   if (export_cmd->parsed()) return run_export(export_options);
-#endif
-#ifdef GRAINSHAPE_HAVE_FIDELITY // fidelity module
   if (fidelity_cmd->parsed()) return run_fidelity(fidelity);
-#endif
-#ifdef GRAINSHAPE_HAVE_ROUGHNESS // roughness module
   if (roughness_cmd->parsed()) return run_roughness(roughness);
-#endif
   if (convert_cmd->parsed()) {
     convert.encoding = ascii ? grainshape::Encoding::Ascii
                      : binary ? grainshape::Encoding::Binary
                               : grainshape::Encoding::Default;
-#ifdef GRAINSHAPE_HAVE_EXPORT // export module
     if (!convert_export.target.empty()) return run_convert_export(convert, convert_export);
-#endif
     return run_convert(convert);
   }
   std::cerr << app.help();

@@ -15,7 +15,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 // CalculiX reads at most 20 characters per field: 14 significant digits fit ("-1.1102230246252e-16").
@@ -69,7 +69,7 @@ ExportReport write_abaqus_inp(const TetrahedralMesh& mesh, const std::string& pa
   o << "*MATERIAL, NAME=" << name << "_MATERIAL\n*DENSITY\n" << field(options.density) << '\n';
   if (std::isfinite(abaqus.young_modulus))
     o << "*ELASTIC\n" << field(abaqus.young_modulus) << ", " << field(abaqus.poisson_ratio) << '\n';
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   ExportReport report;
   ExportedParticle info;
   info.name = name;
@@ -85,7 +85,7 @@ ExportReport write_abaqus_inp(const TetrahedralMesh& mesh, const std::string& pa
 }
 
 TetrahedralMesh read_abaqus_inp(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   std::map<long, int> node_index;
   std::vector<Eigen::RowVector3d> nodes;
   std::vector<std::array<long, 4>> elements;
@@ -101,13 +101,13 @@ TetrahedralMesh read_abaqus_inp(const std::string& path) {
                : None;
       continue;
     }
-    const auto t = detail::tokens(l, true);
+    const auto t = internal::tokens(l, true);
     if (t.empty() || mode == None) continue;
     if (mode == Nodes) {
       if (t.size() != 4) throw IOError(path + ": line " + std::to_string(i + 1) + ": expected 'n, x, y, z'");
       node_index[std::stol(t[0])] = static_cast<int>(nodes.size());
-      nodes.emplace_back(detail::parse_double(t[1], path, i + 1), detail::parse_double(t[2], path, i + 1),
-                         detail::parse_double(t[3], path, i + 1));
+      nodes.emplace_back(internal::parse_double(t[1], path, i + 1), internal::parse_double(t[2], path, i + 1),
+                         internal::parse_double(t[3], path, i + 1));
     } else {
       if (t.size() != 5 && t.size() != 11) throw IOError(path + ": line " + std::to_string(i + 1) + ": expected a C3D4 or C3D10 element");
       elements.push_back({std::stol(t[1]), std::stol(t[2]), std::stol(t[3]), std::stol(t[4])});

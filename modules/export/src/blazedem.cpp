@@ -9,16 +9,16 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 ExportReport write_blazedem_pobj(const ParticleSet& particles, const std::string& path, const ExportOptions& options) {
   validate_export_options(options);
   if (particles.empty()) throw InvalidInputError(path + ": no particles to write");
   ExportReport report;
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto p = detail::prepare_convex(particles[i].mesh, options, detail::item_name(options, i, particles.size()),
+    const auto p = internal::prepare_convex(particles[i].mesh, options, internal::item_name(options, i, particles.size()),
                                           true, report.warnings);
-    const detail::ConvexPolytope P = detail::convex_polytope(p.mesh);
+    const internal::ConvexPolytope P = internal::convex_polytope(p.mesh);
     std::ostringstream o;
     o << P.V.rows() << '\n';
     for (Eigen::Index v = 0; v < P.V.rows(); ++v) o << fmt(P.V(v, 0)) << ' ' << fmt(P.V(v, 1)) << ' ' << fmt(P.V(v, 2)) << '\n';
@@ -28,8 +28,8 @@ ExportReport write_blazedem_pobj(const ParticleSet& particles, const std::string
       for (int id : f) o << ' ' << id;
       o << '\n';
     }
-    const std::string file = detail::numbered_path(path, i, particles.size());
-    detail::write_text(file, o.str());
+    const std::string file = internal::numbered_path(path, i, particles.size());
+    internal::write_text(file, o.str());
     report.files.push_back(file);
     auto info = p.info;
     info.elements = P.V.rows();
@@ -39,12 +39,12 @@ ExportReport write_blazedem_pobj(const ParticleSet& particles, const std::string
 }
 
 Mesh read_blazedem_pobj(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   std::size_t i = 0;
   auto next = [&]() {
-    while (i < lines.size() && detail::tokens(lines[i]).empty()) ++i;
+    while (i < lines.size() && internal::tokens(lines[i]).empty()) ++i;
     if (i >= lines.size()) throw IOError(path + ": truncated");
-    return detail::tokens(lines[i++]);
+    return internal::tokens(lines[i++]);
   };
   Mesh m;
   const long nv = std::stol(next().at(0));
@@ -53,7 +53,7 @@ Mesh read_blazedem_pobj(const std::string& path) {
   for (long v = 0; v < nv; ++v) {
     const auto t = next();
     if (t.size() != 3) throw IOError(path + ": line " + std::to_string(i) + ": expected 'x y z'");
-    for (int k = 0; k < 3; ++k) m.V(v, k) = detail::parse_double(t[k], path, i);
+    for (int k = 0; k < 3; ++k) m.V(v, k) = internal::parse_double(t[k], path, i);
   }
   const long nf = std::stol(next().at(0));
   std::vector<std::array<int, 3>> tris;

@@ -12,7 +12,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 
@@ -54,7 +54,7 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
   if (lammps.atom_type < 1) throw InvalidInputError("LAMMPS: atom type must be >= 1");
   ExportReport report;
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), true);
     const Clump& c = p.clump;
     Eigen::VectorXd masses;
     if (!balanced_masses(c, p.info.mass, masses))
@@ -77,8 +77,8 @@ ExportReport write_lammps_molecules(const ClumpSet& clumps, const std::string& p
     for (Eigen::Index s = 0; s < c.size(); ++s) o << s + 1 << ' ' << fmt(2 * c.radii(s)) << '\n';
     o << "\nMasses\n\n";
     for (Eigen::Index s = 0; s < c.size(); ++s) o << s + 1 << ' ' << fmt(masses(s)) << '\n';
-    const std::string file = detail::numbered_path(path, i, clumps.size());
-    detail::write_text(file, o.str());
+    const std::string file = internal::numbered_path(path, i, clumps.size());
+    internal::write_text(file, o.str());
     report.files.push_back(file);
     report.particles.push_back(p.info);
   }
@@ -108,22 +108,22 @@ std::string lammps_commands(const ExportReport& report, const ExportOptions& opt
 }
 
 LammpsMolecule read_lammps_molecule(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   LammpsMolecule m;
   long atoms = -1;
   std::size_t i = 1; // the first line is a title
   auto at = [&](std::size_t k) { return path + ": line " + std::to_string(k + 1) + ": "; };
   // Header
   for (; i < lines.size(); ++i) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty() || t[0][0] == '#') continue;
     const std::string& key = t.back();
     if (key == "atoms") atoms = std::stol(t[0]);
-    else if (key == "mass") m.mass = detail::parse_double(t[0], path, i + 1);
+    else if (key == "mass") m.mass = internal::parse_double(t[0], path, i + 1);
     else if (key == "com" && t.size() == 4)
-      for (int k = 0; k < 3; ++k) m.com(k) = detail::parse_double(t[k], path, i + 1);
+      for (int k = 0; k < 3; ++k) m.com(k) = internal::parse_double(t[k], path, i + 1);
     else if (key == "inertia" && t.size() == 7)
-      for (int k = 0; k < 6; ++k) m.inertia(k) = detail::parse_double(t[k], path, i + 1);
+      for (int k = 0; k < 6; ++k) m.inertia(k) = internal::parse_double(t[k], path, i + 1);
     else break; // a section keyword
   }
   if (atoms <= 0) throw IOError(path + ": no 'N atoms' header line");
@@ -132,7 +132,7 @@ LammpsMolecule read_lammps_molecule(const std::string& path) {
   m.sphere_masses.resize(atoms);
   bool have_coords = false, have_diameters = false;
   while (i < lines.size()) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty()) {
       ++i;
       continue;
@@ -141,7 +141,7 @@ LammpsMolecule read_lammps_molecule(const std::string& path) {
     ++i;
     long read = 0;
     while (i < lines.size() && read < atoms) {
-      const auto v = detail::tokens(lines[i]);
+      const auto v = internal::tokens(lines[i]);
       if (v.empty()) {
         ++i;
         continue;
@@ -150,11 +150,11 @@ LammpsMolecule read_lammps_molecule(const std::string& path) {
       if (id < 1 || id > atoms) throw IOError(at(i) + "atom id out of range");
       if (section == "Coords") {
         if (v.size() != 4) throw IOError(at(i) + "expected 'id x y z'");
-        for (int k = 0; k < 3; ++k) m.clump.centres(id - 1, k) = detail::parse_double(v[k + 1], path, i + 1);
+        for (int k = 0; k < 3; ++k) m.clump.centres(id - 1, k) = internal::parse_double(v[k + 1], path, i + 1);
       } else if (section == "Diameters") {
-        m.clump.radii(id - 1) = detail::parse_double(v.at(1), path, i + 1) / 2;
+        m.clump.radii(id - 1) = internal::parse_double(v.at(1), path, i + 1) / 2;
       } else if (section == "Masses") {
-        m.sphere_masses(id - 1) = detail::parse_double(v.at(1), path, i + 1);
+        m.sphere_masses(id - 1) = internal::parse_double(v.at(1), path, i + 1);
       }
       ++read;
       ++i;

@@ -10,7 +10,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 // LIGGGHTS insists on prime seeds > 10000 (it aborts without a message on the screen otherwise).
@@ -57,33 +57,33 @@ ExportReport write_liggghts_multisphere(const ClumpSet& clumps, const std::strin
   if (l.ntry < 1000) throw InvalidInputError("LIGGGHTS: ntry must be >= 1000");
   ExportReport report;
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), true);
     std::ostringstream o;
     o << "# grainshape export: " << p.info.name << ", x y z r in the principal frame (length "
       << unit_symbol(options.output_unit) << ")\n";
     for (Eigen::Index s = 0; s < p.clump.size(); ++s)
       o << fmt(p.clump.centres(s, 0)) << ' ' << fmt(p.clump.centres(s, 1)) << ' ' << fmt(p.clump.centres(s, 2)) << ' '
         << fmt(p.clump.radii(s)) << '\n';
-    const std::string file = detail::numbered_path(path, i, clumps.size());
-    detail::write_text(file, o.str());
+    const std::string file = internal::numbered_path(path, i, clumps.size());
+    internal::write_text(file, o.str());
     report.files.push_back(file);
     report.particles.push_back(p.info);
   }
   std::filesystem::path cmd(path);
   cmd.replace_extension(".liggghts");
-  detail::write_text(cmd.string(), liggghts_commands(report, options, l));
+  internal::write_text(cmd.string(), liggghts_commands(report, options, l));
   report.files.push_back(cmd.string());
   return report;
 }
 
 Clump read_liggghts_spheres(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   Clump c;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty() || t[0][0] == '#') continue;
     if (t.size() != 4) throw IOError(path + ": line " + std::to_string(i + 1) + ": expected 'x y z r'");
-    detail::add_sphere(c, t, path, i + 1);
+    internal::add_sphere(c, t, path, i + 1);
   }
   if (c.size() == 0) throw IOError(path + ": no spheres");
   return c;

@@ -7,7 +7,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 ExportReport write_lmgc90_script(const ParticleSet& particles, const std::string& path, const ExportOptions& options) {
   validate_export_options(options);
@@ -24,7 +24,7 @@ ExportReport write_lmgc90_script(const ParticleSet& particles, const std::string
        "rigid_model = pre.model(name='rigid', physics='MECAx', element='Rxx3D', dimension=3)\n"
        "mods.addModel(rigid_model)\n\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto p = detail::prepare_convex(particles[i].mesh, options, detail::item_name(options, i, particles.size()),
+    const auto p = internal::prepare_convex(particles[i].mesh, options, internal::item_name(options, i, particles.size()),
                                           false, report.warnings);
     o << "# " << p.info.name << ": volume " << fmt(p.info.volume) << ", mass " << fmt(p.info.mass)
       << ", principal inertia " << fmt(p.info.principal_moments(0)) << ' ' << fmt(p.info.principal_moments(1)) << ' '
@@ -42,13 +42,13 @@ ExportReport write_lmgc90_script(const ParticleSet& particles, const std::string
        "    import os\n"
        "    os.makedirs('DATBOX', exist_ok=True)\n"
        "    pre.writeDatbox(3, mats, mods, bodies, pre.tact_behavs(), pre.see_tables(), datbox_path='DATBOX')\n";
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 ParticleSet read_lmgc90_script(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   ParticleSet out;
   auto rows = [&](std::size_t& i) {
     std::vector<std::vector<double>> r;
@@ -57,7 +57,7 @@ ParticleSet read_lmgc90_script(const std::string& path) {
       for (char& c : s)
         if (c == '[' || c == ']') c = ' ';
       std::vector<double> row;
-      for (const auto& t : detail::tokens(s, true)) row.push_back(detail::parse_double(t, path, i + 1));
+      for (const auto& t : internal::tokens(s, true)) row.push_back(internal::parse_double(t, path, i + 1));
       if (row.size() != 3) throw IOError(path + ": line " + std::to_string(i + 1) + ": expected three values");
       r.push_back(row);
     }

@@ -9,7 +9,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 std::string rows(const Eigen::Matrix3d& m) {
@@ -18,13 +18,13 @@ std::string rows(const Eigen::Matrix3d& m) {
   return o.str();
 }
 Eigen::Matrix3d read_rows(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   Eigen::Matrix3d m;
   if (lines.size() < 3) throw IOError(path + ": expected three rows");
   for (int r = 0; r < 3; ++r) {
-    const auto t = detail::tokens(lines[r], true);
+    const auto t = internal::tokens(lines[r], true);
     if (t.size() != 3) throw IOError(path + ": line " + std::to_string(r + 1) + ": expected three values");
-    for (int c = 0; c < 3; ++c) m(r, c) = detail::parse_double(t[c], path, r + 1);
+    for (int c = 0; c < 3; ++c) m(r, c) = internal::parse_double(t[c], path, r + 1);
   }
   return m;
 }
@@ -36,20 +36,20 @@ ExportReport write_mercurydpm_clumps(const ClumpSet& clumps, const std::string& 
   namespace fs = std::filesystem;
   ExportReport report;
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), true);
     const fs::path base = fs::path(directory) / p.info.name;
-    detail::make_directories((base / "clump").string());
-    detail::make_directories((base / "inertia").string());
+    internal::make_directories((base / "clump").string());
+    internal::make_directories((base / "inertia").string());
     std::ostringstream c;
     for (Eigen::Index s = 0; s < p.clump.size(); ++s)
       c << fmt(p.clump.centres(s, 0)) << ',' << fmt(p.clump.centres(s, 1)) << ',' << fmt(p.clump.centres(s, 2)) << ','
         << fmt(p.clump.radii(s)) << '\n';
     const std::string files[4] = {(base / "clump" / "clump.txt").string(), (base / "inertia" / "mass.txt").string(),
                                   (base / "inertia" / "toi.txt").string(), (base / "inertia" / "pd.txt").string()};
-    detail::write_text(files[0], c.str());
-    detail::write_text(files[1], fmt(p.info.mass) + "\n");
-    detail::write_text(files[2], rows(p.info.principal_moments.asDiagonal().toDenseMatrix()));
-    detail::write_text(files[3], rows(Eigen::Matrix3d::Identity()));
+    internal::write_text(files[0], c.str());
+    internal::write_text(files[1], fmt(p.info.mass) + "\n");
+    internal::write_text(files[2], rows(p.info.principal_moments.asDiagonal().toDenseMatrix()));
+    internal::write_text(files[3], rows(Eigen::Matrix3d::Identity()));
     for (const auto& f : files) report.files.push_back(f);
     report.particles.push_back(p.info);
   }
@@ -62,20 +62,20 @@ MercuryClump read_mercurydpm_clump(const std::string& clump_directory) {
   MercuryClump m;
   m.name = base.filename().string();
   const std::string cpath = (base / "clump" / "clump.txt").string();
-  const auto lines = detail::split_lines(detail::read_text(cpath));
+  const auto lines = internal::split_lines(internal::read_text(cpath));
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto t = detail::tokens(lines[i], true);
+    const auto t = internal::tokens(lines[i], true);
     if (t.empty()) continue;
     if (t.size() != 4) throw IOError(cpath + ": line " + std::to_string(i + 1) + ": expected 'x,y,z,r'");
-    m.clump.add(Eigen::Vector3d(detail::parse_double(t[0], cpath, i + 1), detail::parse_double(t[1], cpath, i + 1),
-                                detail::parse_double(t[2], cpath, i + 1)),
-                detail::parse_double(t[3], cpath, i + 1));
+    m.clump.add(Eigen::Vector3d(internal::parse_double(t[0], cpath, i + 1), internal::parse_double(t[1], cpath, i + 1),
+                                internal::parse_double(t[2], cpath, i + 1)),
+                internal::parse_double(t[3], cpath, i + 1));
   }
   if (m.clump.size() == 0) throw IOError(cpath + ": no pebbles");
   const std::string mpath = (base / "inertia" / "mass.txt").string();
-  const auto ml = detail::split_lines(detail::read_text(mpath));
+  const auto ml = internal::split_lines(internal::read_text(mpath));
   if (ml.empty()) throw IOError(mpath + ": empty");
-  m.mass = detail::parse_double(detail::tokens(ml[0]).at(0), mpath, 1);
+  m.mass = internal::parse_double(internal::tokens(ml[0]).at(0), mpath, 1);
   m.toi = read_rows((base / "inertia" / "toi.txt").string());
   m.pd = read_rows((base / "inertia" / "pd.txt").string());
   return m;

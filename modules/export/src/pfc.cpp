@@ -7,7 +7,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 // Appending (not "(" + string) avoids GCC 12's false -Wrestrict warning (PR 105651).
@@ -31,7 +31,7 @@ ExportReport write_pfc_clump_templates(const ClumpSet& clumps, const std::string
   o << "; grainshape export: " << clumps.size() << " PFC3D clump template(s); length " << unit_symbol(options.output_unit)
     << "; unit-density inertia (PFC templates); density of the material " << fmt(options.density) << "\n";
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), true);
     const Eigen::Vector3d I = p.info.principal_moments / options.density;
     o << "clump template create name '" << p.info.name << "' ...\n    pebbles " << p.clump.size() << " ...\n";
     for (Eigen::Index s = 0; s < p.clump.size(); ++s)
@@ -41,26 +41,26 @@ ExportReport write_pfc_clump_templates(const ClumpSet& clumps, const std::string
       << " 0 0 0 ...\n    position (0,0,0)\n";
     report.particles.push_back(p.info);
   }
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 std::vector<PfcClumpTemplate> read_pfc_clump_templates(const std::string& path) {
   // Parse each command's keywords.
-  const std::vector<std::string> commands = detail::itasca_commands(path);
+  const std::vector<std::string> commands = internal::itasca_commands(path);
   std::vector<PfcClumpTemplate> out;
   for (std::string c : commands) {
     for (char& ch : c)
       if (ch == '(' || ch == ')' || ch == ',') ch = ' ';
-    const auto t = detail::tokens(c);
+    const auto t = internal::tokens(c);
     if (t.size() < 3 || t[0] != "clump" || t[1] != "template" || t[2] != "create")
       throw IOError(path + ": not a 'clump template create' command: " + c.substr(0, 60));
     PfcClumpTemplate tpl;
     for (std::size_t k = 3; k < t.size(); ++k) {
       auto num = [&](std::size_t j) {
         if (j >= t.size()) throw IOError(path + ": template '" + tpl.name + "': missing value after '" + t[k] + "'");
-        return detail::parse_double(t[j], path, 0);
+        return internal::parse_double(t[j], path, 0);
       };
       if (t[k] == "name") {
         tpl.name = t.at(++k);

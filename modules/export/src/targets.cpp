@@ -32,7 +32,7 @@ ExportReport write_abaqus(const Ps& ps, const Cs&, const std::string& path, cons
     const TetrahedralMesh tets = tetrahedralise(surface, to.tetrahedra);
     ExportOptions one = eo;
     if (ps.size() > 1) one.name = eo.name + "_" + std::to_string(i + 1);
-    ExportReport r = write_abaqus_inp(tets, detail::numbered_path(path, i, ps.size()), one, to.abaqus);
+    ExportReport r = write_abaqus_inp(tets, internal::numbered_path(path, i, ps.size()), one, to.abaqus);
     for (ExportedParticle& p : r.particles) {
       if (!eo.original_pose) {
         p.pose.rotation = pp.rotation.transpose();

@@ -10,7 +10,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 ExportReport write_3dec_blocks(const ParticleSet& particles, const std::string& path, const ExportOptions& options) {
   validate_export_options(options);
@@ -20,9 +20,9 @@ ExportReport write_3dec_blocks(const ParticleSet& particles, const std::string& 
   o << "; grainshape export: " << particles.size() << " 3DEC polyhedral block(s); length " << unit_symbol(options.output_unit)
     << "; faces clockwise seen from outside\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto p = detail::prepare_convex(particles[i].mesh, options, detail::item_name(options, i, particles.size()),
+    const auto p = internal::prepare_convex(particles[i].mesh, options, internal::item_name(options, i, particles.size()),
                                           false, report.warnings);
-    const detail::ConvexPolytope P = detail::convex_polytope(p.mesh);
+    const internal::ConvexPolytope P = internal::convex_polytope(p.mesh);
     o << "; " << p.info.name << ": volume " << fmt(p.info.volume) << ", mass " << fmt(p.info.mass) << "\nblock create polyhedron";
     for (const auto& f : P.faces) {
       o << " ...\n    face";
@@ -35,16 +35,16 @@ ExportReport write_3dec_blocks(const ParticleSet& particles, const std::string& 
     report.particles.push_back(info);
   }
   o << "; set the material density of the blocks, e.g. block property density " << fmt(options.density) << "\n";
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 ParticleSet read_3dec_blocks(const std::string& path) {
-  const std::vector<std::string> commands = detail::itasca_commands(path);
+  const std::vector<std::string> commands = internal::itasca_commands(path);
   ParticleSet out;
   for (std::string c : commands) {
-    const auto head = detail::tokens(c);
+    const auto head = internal::tokens(c);
     if (head.size() < 3 || head[0] != "block" || head[1] != "create" || head[2] != "polyhedron") continue;
     Particle part;
     part.source = path;
@@ -59,12 +59,12 @@ ParticleSet read_3dec_blocks(const std::string& path) {
       std::string body = c.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
       for (char& ch : body)
         if (ch == '(' || ch == ')' || ch == ',') ch = ' ';
-      const auto t = detail::tokens(body);
+      const auto t = internal::tokens(body);
       if (t.size() < 9 || t.size() % 3) throw IOError(path + ": malformed face in " + part.name);
       std::vector<int> ids;
       for (std::size_t k = 0; k < t.size(); k += 3) {
-        const std::array<double, 3> p{detail::parse_double(t[k], path, 0), detail::parse_double(t[k + 1], path, 0),
-                                      detail::parse_double(t[k + 2], path, 0)};
+        const std::array<double, 3> p{internal::parse_double(t[k], path, 0), internal::parse_double(t[k + 1], path, 0),
+                                      internal::parse_double(t[k + 2], path, 0)};
         auto [it, fresh] = index.emplace(p, static_cast<int>(V.size()));
         if (fresh) V.push_back(p);
         ids.push_back(it->second);

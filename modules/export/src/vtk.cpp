@@ -7,7 +7,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 void header(std::ostringstream& o, const std::string& title, const char* dataset) {
@@ -22,8 +22,8 @@ ExportReport write_vtk_polydata(const ParticleSet& particles, const std::string&
   std::vector<Mesh> meshes;
   Eigen::Index nv = 0, nf = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    detail::PreparedMesh p =
-        detail::prepare_mesh(particles[i].mesh, options, detail::item_name(options, i, particles.size()), false);
+    internal::PreparedMesh p =
+        internal::prepare_mesh(particles[i].mesh, options, internal::item_name(options, i, particles.size()), false);
     nv += p.mesh.num_vertices();
     nf += p.mesh.num_faces();
     meshes.push_back(std::move(p.mesh));
@@ -47,7 +47,7 @@ ExportReport write_vtk_polydata(const ParticleSet& particles, const std::string&
   o << "CELL_DATA " << nf << "\nSCALARS particle_id int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < meshes.size(); ++i)
     for (Eigen::Index f = 0; f < meshes[i].num_faces(); ++f) o << i << '\n';
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
@@ -59,7 +59,7 @@ ExportReport write_vtk_clumps(const ClumpSet& clumps, const std::string& path, c
   std::vector<Clump> written;
   Eigen::Index n = 0;
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    detail::PreparedClump p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), false);
+    internal::PreparedClump p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), false);
     n += p.clump.size();
     written.push_back(p.clump);
     report.particles.push_back(p.info);
@@ -80,7 +80,7 @@ ExportReport write_vtk_clumps(const ClumpSet& clumps, const std::string& path, c
   o << "SCALARS clump_id int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < written.size(); ++i)
     for (Eigen::Index s = 0; s < written[i].size(); ++s) o << i << '\n';
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
@@ -99,7 +99,7 @@ ExportReport write_vtk_tetrahedra(const TetrahedralMesh& mesh, const std::string
     o << "4 " << mesh.T(t, 0) << ' ' << mesh.T(t, 1) << ' ' << mesh.T(t, 2) << ' ' << mesh.T(t, 3) << '\n';
   o << "CELL_TYPES " << mesh.T.rows() << '\n';
   for (Eigen::Index t = 0; t < mesh.T.rows(); ++t) o << "10\n";
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   ExportReport report;
   ExportedParticle info;
   info.name = options.name;
@@ -112,7 +112,7 @@ ExportReport write_vtk_tetrahedra(const TetrahedralMesh& mesh, const std::string
 }
 
 Mesh read_vtk_polydata(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   Mesh m;
   std::size_t i = 0;
   auto fail = [&](const std::string& what) -> IOError {
@@ -121,7 +121,7 @@ Mesh read_vtk_polydata(const std::string& path) {
   if (lines.size() < 4 || lines[0].rfind("# vtk DataFile", 0) != 0) throw IOError(path + ": not a VTK legacy file");
   if (lines[2] != "ASCII") throw IOError(path + ": only ASCII VTK files are read");
   for (i = 3; i < lines.size(); ++i) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty()) continue;
     if (t[0] == "DATASET" && (t.size() < 2 || t[1] != "POLYDATA")) throw fail("not POLYDATA");
     if (t[0] == "POINTS") {
@@ -129,7 +129,7 @@ Mesh read_vtk_polydata(const std::string& path) {
       const long n = std::stol(t[1]);
       std::vector<double> xs;
       while (static_cast<long>(xs.size()) < 3 * n && ++i < lines.size())
-        for (const auto& tok : detail::tokens(lines[i])) xs.push_back(detail::parse_double(tok, path, i + 1));
+        for (const auto& tok : internal::tokens(lines[i])) xs.push_back(internal::parse_double(tok, path, i + 1));
       if (static_cast<long>(xs.size()) != 3 * n) throw fail("too few point coordinates");
       m.V.resize(n, 3);
       for (long v = 0; v < n; ++v) m.V.row(v) << xs[3 * v], xs[3 * v + 1], xs[3 * v + 2];
@@ -139,7 +139,7 @@ Mesh read_vtk_polydata(const std::string& path) {
       m.F.resize(n, 3);
       for (long f = 0; f < n; ++f) {
         if (++i >= lines.size()) throw fail("too few polygons");
-        const auto p = detail::tokens(lines[i]);
+        const auto p = internal::tokens(lines[i]);
         if (p.size() != 4 || p[0] != "3") throw fail("only triangles are read");
         for (int k = 0; k < 3; ++k) {
           const long idx = std::stol(p[k + 1]);

@@ -11,7 +11,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 
@@ -54,23 +54,23 @@ ExportReport write_yade_text_clumps(const ClumpSet& clumps, const std::string& p
   o << header_comment(options, std::to_string(clumps.size()) + " clump(s) for yade.ymport.textClumps");
   o << "# x y z r clumpId\n";
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), false);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), false);
     for (Eigen::Index s = 0; s < p.clump.size(); ++s)
       o << fmt(p.clump.centres(s, 0)) << ' ' << fmt(p.clump.centres(s, 1)) << ' ' << fmt(p.clump.centres(s, 2)) << ' '
         << fmt(p.clump.radii(s)) << ' ' << i << '\n';
     report.particles.push_back(p.info);
   }
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 ClumpSet read_yade_text_clumps(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   ClumpSet out;
   long current = -1;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty()) {
       if (i + 1 == lines.size() && lines[i].empty()) break; // the newline ending the last line
       throw IOError(path + ": line " + std::to_string(i + 1) + ": blank line (YADE's textClumps crashes on it)");
@@ -81,9 +81,9 @@ ClumpSet read_yade_text_clumps(const std::string& path) {
     if (id < 0) throw IOError(path + ": line " + std::to_string(i + 1) + ": negative clump id");
     if (out.empty() || id != current) out.emplace_back();
     current = id;
-    out.back().add(Eigen::Vector3d(detail::parse_double(t[0], path, i + 1), detail::parse_double(t[1], path, i + 1),
-                                   detail::parse_double(t[2], path, i + 1)),
-                   detail::parse_double(t[3], path, i + 1));
+    out.back().add(Eigen::Vector3d(internal::parse_double(t[0], path, i + 1), internal::parse_double(t[1], path, i + 1),
+                                   internal::parse_double(t[2], path, i + 1)),
+                   internal::parse_double(t[3], path, i + 1));
   }
   if (out.empty()) throw IOError(path + ": no spheres");
   return out;
@@ -104,7 +104,7 @@ ExportReport write_yade_clump_script(const ClumpSet& clumps, const std::string& 
     << "grainshape_density = " << fmt(options.density) << "\n"
     << "grainshape_templates = [\n";
   for (std::size_t i = 0; i < clumps.size(); ++i) {
-    const auto p = detail::prepare_clump(clumps[i], options, detail::item_name(options, i, clumps.size()), true);
+    const auto p = internal::prepare_clump(clumps[i], options, internal::item_name(options, i, clumps.size()), true);
     o << "    {'name': '" << p.info.name << "',\n     'spheres': [";
     for (Eigen::Index s = 0; s < p.clump.size(); ++s)
       o << (s ? ", " : "") << "(" << fmt(p.clump.centres(s, 0)) << ", " << fmt(p.clump.centres(s, 1)) << ", "
@@ -144,7 +144,7 @@ ExportReport write_yade_clump_script(const ClumpSet& clumps, const std::string& 
        "    return ids\n\n"
        "if 'GRAINSHAPE_NO_AUTO' not in globals():\n"
        "    grainshape_clump_ids = grainshape_add_clumps()\n";
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
@@ -157,8 +157,8 @@ ExportReport write_yade_polyhedra(const ParticleSet& particles, const std::strin
   o << header_comment(options, std::to_string(particles.size()) + " polyhedra for yade.ymport.textPolyhedra");
   o << "# each: 'id nVertices nFaces', vertices 'x y z', faces as 0-based vertex ids (counter-clockwise from outside)\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto p = detail::prepare_convex(particles[i].mesh, options, detail::item_name(options, i, particles.size()), false, report.warnings);
-    const detail::ConvexPolytope P = detail::convex_polytope(p.mesh);
+    const auto p = internal::prepare_convex(particles[i].mesh, options, internal::item_name(options, i, particles.size()), false, report.warnings);
+    const internal::ConvexPolytope P = internal::convex_polytope(p.mesh);
     o << i << ' ' << P.V.rows() << ' ' << P.faces.size() << '\n';
     for (Eigen::Index v = 0; v < P.V.rows(); ++v) o << fmt(P.V(v, 0)) << ' ' << fmt(P.V(v, 1)) << ' ' << fmt(P.V(v, 2)) << '\n';
     for (const auto& f : P.faces) {
@@ -169,18 +169,18 @@ ExportReport write_yade_polyhedra(const ParticleSet& particles, const std::strin
     info.elements = P.V.rows();
     report.particles.push_back(info);
   }
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 ParticleSet read_yade_polyhedra(const std::string& path) {
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   ParticleSet out;
   std::size_t i = 0;
   auto at = [&](std::size_t k) { return path + ": line " + std::to_string(k + 1) + ": "; };
   while (i < lines.size()) {
-    const auto t = detail::tokens(lines[i]);
+    const auto t = internal::tokens(lines[i]);
     if (t.empty()) {
       if (i + 1 == lines.size()) break;
       throw IOError(at(i) + "blank line (YADE's textPolyhedra crashes on it)");
@@ -198,13 +198,13 @@ ParticleSet read_yade_polyhedra(const std::string& path) {
     std::vector<std::array<int, 3>> tris;
     for (long v = 0; v < nv; ++v) {
       if (++i >= lines.size()) throw IOError(path + ": truncated vertex list");
-      const auto c = detail::tokens(lines[i]);
+      const auto c = internal::tokens(lines[i]);
       if (c.size() != 3) throw IOError(at(i) + "expected 'x y z'");
-      for (int k = 0; k < 3; ++k) part.mesh.V(v, k) = detail::parse_double(c[k], path, i + 1);
+      for (int k = 0; k < 3; ++k) part.mesh.V(v, k) = internal::parse_double(c[k], path, i + 1);
     }
     for (long f = 0; f < nf; ++f) {
       if (++i >= lines.size()) throw IOError(path + ": truncated face list");
-      const auto c = detail::tokens(lines[i]);
+      const auto c = internal::tokens(lines[i]);
       if (c.size() < 3) throw IOError(at(i) + "a face needs at least 3 vertex ids");
       std::vector<int> ids;
       for (const auto& s : c) {
@@ -246,8 +246,8 @@ ExportReport write_potential(const ParticleSet& particles, const std::string& pa
     << "grainshape_density = " << fmt(options.density) << "\n"
     << "grainshape_shapes = [\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto p = detail::prepare_convex(particles[i].mesh, options, detail::item_name(options, i, particles.size()), true, report.warnings);
-    const detail::ConvexPolytope P = detail::convex_polytope(p.mesh);
+    const auto p = internal::prepare_convex(particles[i].mesh, options, internal::item_name(options, i, particles.size()), true, report.warnings);
+    const internal::ConvexPolytope P = internal::convex_polytope(p.mesh);
     double hmin = INFINITY, circ = 0;
     for (double h : P.offsets) hmin = std::min(hmin, h);
     for (Eigen::Index v = 0; v < P.V.rows(); ++v) circ = std::max(circ, P.V.row(v).norm());
@@ -294,14 +294,14 @@ ExportReport write_potential(const ParticleSet& particles, const std::string& pa
        "    return ids\n\n"
        "if 'GRAINSHAPE_NO_AUTO' not in globals():\n"
        "    grainshape_body_ids = grainshape_add_bodies()\n";
-  detail::write_text(path, o.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   return report;
 }
 
 std::vector<double> parse_py_list(const std::string& s, const std::string& path) {
   std::vector<double> v;
-  for (const auto& t : detail::tokens(s, true)) v.push_back(detail::parse_double(t, path, 0));
+  for (const auto& t : internal::tokens(s, true)) v.push_back(internal::parse_double(t, path, 0));
   return v;
 }
 
@@ -342,7 +342,7 @@ ExportReport write_yade_potential_particles(const ParticleSet& particles, const 
 }
 
 std::vector<PotentialShape> read_yade_potential_script(const std::string& path) {
-  const std::string text = detail::read_text(path);
+  const std::string text = internal::read_text(path);
   const auto begin = text.find("grainshape_shapes = [");
   if (begin == std::string::npos) throw IOError(path + ": no grainshape_shapes list");
   std::vector<PotentialShape> out;
@@ -357,11 +357,11 @@ std::vector<PotentialShape> read_yade_potential_script(const std::string& path) 
     s.b = parse_py_list(value_after(entry, "b", path), path);
     s.c = parse_py_list(value_after(entry, "c", path), path);
     s.d = parse_py_list(value_after(entry, "d", path), path);
-    s.r = detail::parse_double(detail::tokens(value_after(entry, "r", path))[0], path, 0);
-    s.R = detail::parse_double(detail::tokens(value_after(entry, "R", path))[0], path, 0);
-    s.k = detail::parse_double(detail::tokens(value_after(entry, "k", path))[0], path, 0);
-    s.volume = detail::parse_double(detail::tokens(value_after(entry, "volume", path))[0], path, 0);
-    s.mass = detail::parse_double(detail::tokens(value_after(entry, "mass", path))[0], path, 0);
+    s.r = internal::parse_double(internal::tokens(value_after(entry, "r", path))[0], path, 0);
+    s.R = internal::parse_double(internal::tokens(value_after(entry, "R", path))[0], path, 0);
+    s.k = internal::parse_double(internal::tokens(value_after(entry, "k", path))[0], path, 0);
+    s.volume = internal::parse_double(internal::tokens(value_after(entry, "volume", path))[0], path, 0);
+    s.mass = internal::parse_double(internal::tokens(value_after(entry, "mass", path))[0], path, 0);
     const auto I = parse_py_list(value_after(entry, "inertia", path), path);
     if (I.size() != 3 || s.a.size() != s.b.size() || s.a.size() != s.c.size() || s.a.size() != s.d.size())
       throw IOError(path + ": malformed entry '" + s.name + "'");

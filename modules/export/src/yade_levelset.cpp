@@ -10,7 +10,7 @@
 
 namespace grainshape {
 
-using detail::fmt;
+using internal::fmt;
 
 namespace {
 
@@ -164,7 +164,7 @@ std::vector<YadeLevelSetGrain> yade_levelset_grains(const ParticleSet& particles
   std::vector<YadeLevelSetGrain> out;
   for (std::size_t n = 0; n < particles.size(); ++n) {
     const auto p =
-        detail::prepare_mesh(particles[n].mesh, options, detail::item_name(options, n, particles.size()), true);
+        internal::prepare_mesh(particles[n].mesh, options, internal::item_name(options, n, particles.size()), true);
     YadeLevelSetGrain g;
     g.name = p.info.name;
     g.grid = signed_distance_grid(p.mesh, ls.grid);
@@ -246,8 +246,8 @@ ExportReport write_yade_levelset(const ParticleSet& particles, const std::string
     << "grainshape_density = " << fmt(options.density) << "\n"
     << "grainshape_grid_file = " << python_string(filename_of(grid_path)) << "\n"
     << loader_script;
-  detail::write_text(grid_path, gf.str());
-  detail::write_text(path, o.str());
+  internal::write_text(grid_path, gf.str());
+  internal::write_text(path, o.str());
   report.files.push_back(path);
   report.files.push_back(grid_path);
   return report;
@@ -255,7 +255,7 @@ ExportReport write_yade_levelset(const ParticleSet& particles, const std::string
 
 std::vector<YadeLevelSetGrain> read_yade_levelset(const std::string& script_path) {
   const std::string path = yade_levelset_grid_path(script_path);
-  const auto lines = detail::split_lines(detail::read_text(path));
+  const auto lines = internal::split_lines(internal::read_text(path));
   std::vector<YadeLevelSetGrain> out;
   YadeLevelSetGrain g;
   bool in_grain = false, in_values = false;
@@ -264,7 +264,7 @@ std::vector<YadeLevelSetGrain> read_yade_levelset(const std::string& script_path
     if (t.size() != n + 1) throw IOError(at(k) + "'" + t[0] + "' needs " + std::to_string(n) + " value(s)");
   };
   for (std::size_t k = 0; k < lines.size(); ++k) {
-    const auto t = detail::tokens(lines[k]);
+    const auto t = internal::tokens(lines[k]);
     if (t.empty() || t[0][0] == '#') continue;
     if (in_values) {
       if (t[0] == "end") {
@@ -276,7 +276,7 @@ std::vector<YadeLevelSetGrain> read_yade_levelset(const std::string& script_path
         in_grain = in_values = false;
         continue;
       }
-      for (const auto& s : t) g.grid.values.push_back(detail::parse_double(s, path, k + 1));
+      for (const auto& s : t) g.grid.values.push_back(internal::parse_double(s, path, k + 1));
       continue;
     }
     if (t[0] == "grain") {
@@ -287,7 +287,7 @@ std::vector<YadeLevelSetGrain> read_yade_levelset(const std::string& script_path
       continue;
     }
     if (!in_grain) throw IOError(at(k) + "expected 'grain NAME'");
-    auto num = [&](std::size_t i) { return detail::parse_double(t[i], path, k + 1); };
+    auto num = [&](std::size_t i) { return internal::parse_double(t[i], path, k + 1); };
     if (t[0] == "size") {
       need(t, 3, k);
       for (int a = 0; a < 3; ++a) g.grid.size[a] = static_cast<int>(num(a + 1));

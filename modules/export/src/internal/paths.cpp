@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace grainshape::detail {
+namespace grainshape::internal {
 
 std::string numbered_path(const std::string& path, std::size_t index, std::size_t count) {
   if (count == 1) return path;
@@ -18,4 +18,4 @@ void make_directories(const std::string& dir) {
   if (ec) throw IOError(dir + ": cannot create directory (" + ec.message() + ")");
 }
 
-} // namespace grainshape::detail
+} // namespace grainshape::internal

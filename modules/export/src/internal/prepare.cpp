@@ -43,7 +43,7 @@ double length_scale(const ExportOptions& options) {
   return metres_per(*options.input_unit) / metres_per(options.output_unit);
 }
 
-namespace detail {
+namespace internal {
 
 PreparedClump prepare_clump(const Clump& clump, const ExportOptions& options, const std::string& name,
                             bool templates_only) {
@@ -292,5 +292,5 @@ double non_convexity(const Mesh& mesh) {
   return 1 - v / vh;
 }
 
-} // namespace detail
+} // namespace internal
 } // namespace grainshape

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace grainshape::detail {
+namespace grainshape::internal {
 
 /// A clump ready to write: spheres in output units and in the written frame, its exact union properties
 /// there (options' density), and the report entry.
@@ -77,4 +77,4 @@ PreparedMesh prepare_convex(const Mesh& mesh, const ExportOptions& options, cons
 /// Relative volume deficit 1 − V/V_hull (0 for a convex particle).
 double non_convexity(const Mesh& mesh);
 
-} // namespace grainshape::detail
+} // namespace grainshape::internal
