@@ -7,16 +7,14 @@
 
 #include <cmath>
 
+#include "grainshape/support/validate_mesh.h"
+
 namespace grainshape {
 
 namespace {
 
 void check_input(const Mesh& m, const char* which) {
-  if (m.num_vertices() == 0 || m.num_faces() == 0)
-    throw InvalidInputError(std::string("hausdorff_distance: mesh ") + which + " is empty");
-  if (!m.V.allFinite()) throw InvalidInputError(std::string("hausdorff_distance: mesh ") + which + " has non-finite coordinates");
-  if (m.F.minCoeff() < 0 || m.F.maxCoeff() >= m.num_vertices())
-    throw InvalidInputError(std::string("hausdorff_distance: mesh ") + which + " has a vertex index out of range");
+  internal::require_valid_mesh(m, std::string("hausdorff_distance: mesh ") + which);
 }
 
 /// A Surface_mesh from any triangle list (the Hausdorff distance does not need a manifold): every face is

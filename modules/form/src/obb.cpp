@@ -11,6 +11,7 @@
 // a better box. Support vertices are found by hill-climbing on the hull graph from warm starts.
 #include "grainshape/form/obb.h"
 #include "internal/shared_pieces.h"
+#include "grainshape/support/validate_mesh.h"
 
 #include "internal/obb_cgal.h"
 
@@ -53,9 +54,7 @@ void check_points(const Vertices& V, const char* method) {
   const std::string where = std::string("oriented_bounding_box (") + method + "): ";
   if (V.rows() < 4)
     throw InvalidInputError(where + "need at least 4 points, got " + std::to_string(V.rows()));
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    if (!V.row(i).allFinite())
-      throw InvalidInputError(where + "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  internal::require_finite_points(V, std::string("oriented_bounding_box (") + method + ")");
   // Farthest-point construction of a spanning tetrahedron; relative tolerance 1e-12 of the diameter.
   const Vector3d a = V.row(0).transpose();
   Eigen::Index ib = 0;

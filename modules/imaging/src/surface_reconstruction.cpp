@@ -41,6 +41,8 @@
 //   in the order the reconstruction first met each slot. A slot keeps its address while the reconstruction
 //   lives (CGAL's pools only grow), so the order is as strict and stable as the address order it replaces;
 //   the table is per thread and emptied around each reconstruction.
+#include "grainshape/support/validate_mesh.h"
+
 namespace grainshape::imaging::internal {
 
 template <class Base>
@@ -223,7 +225,7 @@ std::string to_string(ReconstructionMethod method) {
 Reconstruction reconstruct_surface(const PointCloud& cloud, const ReconstructionOptions& options) {
   const Eigen::Index n = cloud.points.rows();
   if (n < 4) throw InvalidInputError("point cloud has " + std::to_string(n) + " points, at least 4 are needed");
-  if (!cloud.points.allFinite()) throw InvalidInputError("point cloud has non-finite coordinates");
+  grainshape::internal::require_finite_points(cloud.points, "point cloud");
   if (cloud.normals.rows() != 0 && cloud.normals.rows() != n)
     throw InvalidInputError("point cloud has " + std::to_string(cloud.normals.rows()) + " normals for " +
                             std::to_string(n) + " points");

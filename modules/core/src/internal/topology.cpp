@@ -1,5 +1,6 @@
 #include "internal/topology.h"
 #include "grainshape/support/disjoint_set.h"
+#include "grainshape/support/validate_mesh.h"
 
 #include "grainshape/core/exceptions.h"
 
@@ -75,24 +76,8 @@ std::vector<int> face_components(const Triangles& F, Eigen::Index num_vertices, 
   return comp;
 }
 
-void validate_points(const Vertices& V, const char* what) {
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(V(i, k)))
-        throw InvalidInputError(std::string(what) + ": vertex " + std::to_string(i) +
-                                " has a non-finite coordinate");
-}
+void validate_points(const Vertices& V, const char* what) { require_finite_points(V, what); }
 
-void validate_mesh(const Mesh& mesh, const char* what) {
-  if (mesh.V.rows() == 0) throw InvalidInputError(std::string(what) + ": mesh has no vertices");
-  if (mesh.F.rows() == 0) throw InvalidInputError(std::string(what) + ": mesh has no faces");
-  validate_points(mesh.V, what);
-  const auto n = mesh.V.rows();
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n)
-        throw InvalidInputError(std::string(what) + ": face " + std::to_string(f) + " has vertex index " +
-                                std::to_string(mesh.F(f, k)) + " out of range [0, " + std::to_string(n) + ")");
-}
+void validate_mesh(const Mesh& mesh, const char* what) { require_valid_mesh(mesh, what); }
 
 } // namespace grainshape::internal

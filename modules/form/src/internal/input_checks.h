@@ -3,6 +3,7 @@
 // every function needs before it trusts a Mesh, with messages that name the caller.
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mesh.h"
+#include "grainshape/support/validate_mesh.h"
 
 #include <cmath>
 #include <string>
@@ -14,22 +15,13 @@ inline void require_points(const Vertices& V, Eigen::Index min_points, const cha
   if (V.rows() < min_points)
     throw InvalidInputError(std::string(what) + ": need at least " + std::to_string(min_points) +
                             " points, got " + std::to_string(V.rows()));
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(V(i, k)))
-        throw InvalidInputError(std::string(what) + ": vertex " + std::to_string(i) +
-                                " has a non-finite coordinate");
+  require_finite_points(V, what);
 }
 
 /// Throws InvalidInputError when the mesh has no faces or a face index is out of range.
 inline void require_faces(const Mesh& mesh, const char* what) {
-  if (mesh.F.rows() == 0) throw InvalidInputError(std::string(what) + ": the mesh has no faces");
-  const Eigen::Index n = mesh.V.rows();
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n)
-        throw InvalidInputError(std::string(what) + ": face " + std::to_string(f) + " has vertex index " +
-                                std::to_string(mesh.F(f, k)) + " out of range [0, " + std::to_string(n) + ")");
+  if (mesh.F.rows() == 0) throw InvalidInputError(std::string(what) + ": mesh has no faces");
+  require_valid_indices(mesh.F, mesh.V.rows(), what);
 }
 
 } // namespace grainshape::internal

@@ -9,21 +9,18 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "grainshape/support/validate_mesh.h"
+
 namespace grainshape::internal {
 
 void validate_mesh(const Mesh& mesh, const std::string& where) {
+  require_valid_mesh(mesh, where);
   const Eigen::Index n = mesh.num_vertices();
-  if (n == 0 || mesh.num_faces() == 0) throw InvalidInputError(where + ": empty mesh");
-  if (!mesh.V.allFinite()) throw InvalidInputError(where + ": non-finite vertex coordinates");
   std::vector<char> used(static_cast<std::size_t>(n), 0);
   double diag2 = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).squaredNorm();
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
     for (int k = 0; k < 3; ++k) {
-      const int v = mesh.F(f, k);
-      if (v < 0 || v >= n)
-        throw InvalidInputError(where + ": face " + std::to_string(f) + " has vertex index " + std::to_string(v) +
-                                " out of range [0, " + std::to_string(n) + ")");
-      used[static_cast<std::size_t>(v)] = 1;
+      used[static_cast<std::size_t>(mesh.F(f, k))] = 1;
     }
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
     if (!((b - a).cross(c - a).norm() > 1e-14 * diag2))
