@@ -5,20 +5,15 @@
 #include "inputs.h"
 #include "sample_run.h"
 
-#include "grainshape/core/combine.h"
 #include "grainshape/core/checks.h"
-#include "grainshape/core/convex_hull.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
-#include "grainshape/core/remove_unreferenced.h"
 #include "grainshape/core/repair.h"
-#include "grainshape/core/transforms.h"
 #include "grainshape/analysis/analyse_particle.h"
 #include "grainshape/analysis/analyse_sample.h"
 #include "grainshape/analysis/particle_json.h"
 #include "grainshape/form/characterise.h"
 #include "grainshape/roundness/curvature_io.h"
-#include "roughness_command.h"
 
 #include <algorithm>
 #include <cctype>

@@ -14,8 +14,8 @@
 
 namespace grainshape::cli {
 
-/// One row of the particle table: the series and the particle's JSON object; `mesh` is a JSON object
-/// {"V": [x, y, z, ...], "F": [i, j, k, ...]} or null when the surface could not be re-read.
+/// One row of the particle table: the series and the particle's JSON object (its surface, when it could be
+/// re-read, is row i of particles.js).
 struct ReportParticle {
   std::string series;
   const nlohmann::ordered_json* particle = nullptr;

@@ -21,6 +21,16 @@ void analyse_sample(std::vector<Particle>& particles, const ParticleAnalysisOpti
   };
   std::size_t next = 0;
   const std::size_t n = particles.size();
+  // One particle's results; its mesh is released once it has been analysed.
+  auto analyse = [&](std::size_t i) {
+    std::vector<ParticleAnalysis> results;
+    if (options.repair)
+      results = analyse_repaired(particles[i], analysis, options.repair_options);
+    else
+      results.push_back(analyse_particle(particles[i], analysis));
+    particles[i].mesh = Mesh{};
+    return results;
+  };
   auto run = [&] {
     // Input and output stages are serial and in order; the analyses run in parallel in between. At most
     // 2·jobs particles are in flight, so results wait for a slow predecessor without piling up.
@@ -42,12 +52,7 @@ void analyse_sample(std::vector<Particle>& particles, const ParticleAnalysisOpti
                                       }) &
             tbb::make_filter<Item*, Item*>(tbb::filter_mode::parallel,
                                            [&](Item* item) {
-                                             Particle& p = particles[item->index];
-                                             if (options.repair)
-                                               item->results = analyse_repaired(p, analysis, options.repair_options);
-                                             else
-                                               item->results.push_back(analyse_particle(p, analysis));
-                                             p.mesh = Mesh{};
+                                             item->results = analyse(item->index);
                                              return item;
                                            }) &
             tbb::make_filter<Item*, void>(tbb::filter_mode::serial_in_order, [&](Item* item) {
@@ -62,13 +67,7 @@ void analyse_sample(std::vector<Particle>& particles, const ParticleAnalysisOpti
         particles[i].mesh = Mesh{};
         continue;
       }
-      std::vector<ParticleAnalysis> results;
-      if (options.repair)
-        results = analyse_repaired(particles[i], analysis, options.repair_options);
-      else
-        results.push_back(analyse_particle(particles[i], analysis));
-      particles[i].mesh = Mesh{};
-      deliver(i, std::move(results));
+      deliver(i, analyse(i));
     }
     return;
   }
