@@ -392,6 +392,7 @@ std::vector<CsvColumn> csv_columns(const CharacteriseOptions& o, bool roundness)
   if (o.inscribed_sphere) {
     add("inscribed_sphere.radius", "/inscribed_sphere/radius");
     add("inscribed_sphere.method", "/inscribed_sphere/method");
+    add("inscribed_sphere.upper_bound", "/inscribed_sphere/upper_bound");
     add("inscribed_sphere.error", "/inscribed_sphere/error");
   }
   if (o.orientation_tensor) {

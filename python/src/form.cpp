@@ -20,7 +20,9 @@ void bind_form(py::module_& m) {
   py::class_<InscribedOptions>(m, "InscribedOptions")
       .def(py::init<>())
       .def_readwrite("method", &InscribedOptions::method)
-      .def_readwrite("voxels_along_longest", &InscribedOptions::voxels_along_longest);
+      .def_readwrite("voxels_along_longest", &InscribedOptions::voxels_along_longest)
+      .def_readwrite("relative_gap", &InscribedOptions::relative_gap)
+      .def_readwrite("max_samples", &InscribedOptions::max_samples);
   py::class_<CharacteriseOptions>(m, "CharacteriseOptions", "form/characterise.h; defaults as in C++")
       .def(py::init<>())
       .def_readwrite("obb_methods", &CharacteriseOptions::obb_methods)

@@ -20,7 +20,8 @@ void bind_form_results(py::module_& m) {
   named_enum<InscribedMethod>(m, "InscribedMethod",
                               {{"auto", InscribedMethod::Auto},
                                {"chebyshev_lp", InscribedMethod::ChebyshevLp},
-                               {"distance_field", InscribedMethod::DistanceField}});
+                               {"distance_field", InscribedMethod::DistanceField},
+                               {"delaunay_bound", InscribedMethod::DelaunayBound}});
   named_enum<ZinggClass>(m, "ZinggClass",
                          {{"disc", ZinggClass::Disc},
                           {"spheroid", ZinggClass::Spheroid},
@@ -75,7 +76,8 @@ void bind_form_results(py::module_& m) {
       .def_readonly("support", &BoundingSphere::support);
   py::class_<InscribedSphere>(m, "InscribedSphere")
       .def_readonly("sphere", &InscribedSphere::sphere)
-      .def_readonly("method", &InscribedSphere::method);
+      .def_readonly("method", &InscribedSphere::method)
+      .def_readonly("upper_bound", &InscribedSphere::upper_bound);
   py::class_<OrientationTensor>(m, "OrientationTensor")
       .def_readonly("tensor", &OrientationTensor::tensor)
       .def_readonly("eigenvalues", &OrientationTensor::eigenvalues)

@@ -4,6 +4,7 @@ grainshape_add_test_suite(grainshape_form_tests
     ellipsoid_fit_test.cpp
     bounding_sphere_test.cpp
     inscribed_sphere_test.cpp
+    inscribed_delaunay_test.cpp
     orientation_tensor_test.cpp
     form_indices_test.cpp
     characterise_test.cpp

@@ -1,6 +1,6 @@
 // Maximal inscribed sphere: exact Chebyshev LP for cubes, boxes and Platonic solids (SHAPE's voxel
 // method gave 0.51 for the unit cube), ellipsoids under random poses within the tessellation gap,
-// the thesis torus by the distance field, SHAPE's Dodecahedron, and error paths.
+// the thesis torus by the Delaunay bound and the distance field, SHAPE's Dodecahedron, and error paths.
 #include "form/test_solids.h"
 
 #include <grainshape/core/exceptions.h>
@@ -103,10 +103,11 @@ TEST_CASE("distance field on the unit cube agrees with the LP", "[inscribed_sphe
   REQUIRE_THAT(df.sphere.radius, WithinAbs(0.5, 1e-7));
 }
 
-TEST_CASE("thesis torus(3, 1, 300, 100): tube radius 1 by the distance field", "[inscribed_sphere]") {
+TEST_CASE("thesis torus(3, 1, 300, 100): tube radius 1 by the Delaunay bound and the distance field", "[inscribed_sphere]") {
   const Mesh t = torus(3, 1, 300, 100);
-  const InscribedSphere s = inscribed(t);
-  REQUIRE(s.method == InscribedMethod::DistanceField);
+  const auto method = GENERATE(InscribedMethod::Auto, InscribedMethod::DistanceField);
+  const InscribedSphere s = inscribed(t, method);
+  REQUIRE(s.method == (method == InscribedMethod::Auto ? InscribedMethod::DelaunayBound : InscribedMethod::DistanceField));
   // The inscribed tube's polygonal cross-section and the inner chords sink the surface by at most the
   // sagittas r(1 − cos(π/nv)) + (R + r)(1 − cos(π/nu)) ≈ 7.1e-4.
   const double sagitta = (1 - std::cos(std::numbers::pi / 100)) + 4 * (1 - std::cos(std::numbers::pi / 300));
@@ -116,6 +117,12 @@ TEST_CASE("thesis torus(3, 1, 300, 100): tube radius 1 by the distance field", "
   const Eigen::Vector3d& p = s.sphere.center;
   REQUIRE_THAT(std::hypot(p.x(), p.y()), WithinAbs(3.0, sagitta));
   REQUIRE_THAT(p.z(), WithinAbs(0.0, sagitta));
+  if (s.method == InscribedMethod::DelaunayBound) {
+    // The certificate brackets the tessellated tube's true radius, which lies in [1 − sagitta, 1].
+    REQUIRE(s.upper_bound >= 1 - sagitta);
+    REQUIRE(s.upper_bound >= s.sphere.radius);
+    REQUIRE(s.upper_bound <= s.sphere.radius * (1 + 1e-4) + 1e-10);
+  }
 }
 
 TEST_CASE("SHAPE Dodecahedron.stl: exact 0.4253 (SHAPE's EDT: 0.4272)", "[inscribed_sphere]") {
@@ -149,8 +156,14 @@ TEST_CASE("auto does not trust the hull when the surface cuts its ball", "[inscr
   m.F.resize(outer.F.rows() + cavity.F.rows(), 3);
   m.F << outer.F, (cavity.F.array() + static_cast<int>(outer.V.rows())).matrix();
   const InscribedSphere a = inscribed(m);
-  REQUIRE(a.method == InscribedMethod::DistanceField);
-  REQUIRE(a.sphere.radius < 0.5 * 0.75); // the best ball beside the cavity, well below the cube's 0.5
+  REQUIRE(a.method == InscribedMethod::DelaunayBound);
+  // The best ball sits in the slab between the cavity (x = ±0.01) and a cube face (x = ±0.5):
+  // r = (0.5 − 0.01)/2 = 0.245; nothing around the cavity's rim is larger (it is at most 0.5 − |y| ≤ 0.2
+  // there). The certificate must bracket it.
+  CAPTURE(a.sphere.radius, a.upper_bound);
+  REQUIRE_THAT(a.sphere.radius, WithinAbs(0.245, 1e-9));
+  REQUIRE(a.upper_bound >= 0.245);
+  REQUIRE(a.upper_bound <= 0.245 * 1.01);
 }
 
 TEST_CASE("inscribed sphere: empty, non-finite, open and inward meshes throw", "[inscribed_sphere]") {

@@ -173,6 +173,7 @@ void add_characterisation(Json& particle, const FormReport& r) {
     particle["inscribed_sphere"] = result_json(*r.inscribed_sphere, [](const InscribedSphere& s) {
       Json j = sphere_json(s.sphere);
       j["method"] = to_string(s.method);
+      if (std::isfinite(s.upper_bound)) j["upper_bound"] = s.upper_bound;
       return j;
     });
   if (r.orientation_tensor)

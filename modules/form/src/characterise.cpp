@@ -163,6 +163,7 @@ FormReport characterise(const Mesh& input, const MeshCheck& check, const Charact
   shared.hull = &report.hull;
   const bool default_mass = options.mass.arithmetic == Arithmetic::Double && options.mass.density == 1.0;
   if (!report.from_vertices && default_mass) shared.mass = &report.mass;
+  if (!report.from_vertices) shared.checked_solid_volume = std::abs(check.signed_volume);
   for (const ObbMethod m : boxes) {
     if (m == ObbMethod::Inertia && needs_mass("obb.inertia")) continue;
     ObbResult r;

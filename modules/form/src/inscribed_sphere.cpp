@@ -12,6 +12,9 @@
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
 #include "internal/input_checks.h"
+#include "internal/inscribed_delaunay.h"
+#include "internal/nelder_mead.h"
+#include "internal/ray_caster.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -26,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -43,7 +47,7 @@ std::string format(double x) {
   return s.str();
 }
 
-void require_closed_outward(const Mesh& mesh, const char* what) {
+double require_closed_outward(const Mesh& mesh, const char* what) {
   internal::require_points(mesh.V, 4, what);
   internal::require_faces(mesh, what);
   CheckOptions co;
@@ -59,6 +63,7 @@ void require_closed_outward(const Mesh& mesh, const char* what) {
   if (!(mc.signed_volume > 0))
     throw TopologyError(std::string(what) + ": the mesh is oriented inward or encloses no volume (signed volume " +
                         format(mc.signed_volume) + ")");
+  return mc.signed_volume;
 }
 
 // --- Chebyshev centre of the hull -------------------------------------------------------------------
@@ -189,98 +194,6 @@ using Triangle = K::Triangle_3;
 using TriIt = std::vector<Triangle>::const_iterator;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, TriIt>>>;
 
-// Inside test by vertical rays: the triangles are bucketed by their xy bounding boxes, and the signed
-// crossings (sign of the normal's z) above a point sum to its winding number, which stays correct for
-// self-overlapping surfaces. A ray that grazes an edge or vertex is moved sideways by a tiny amount.
-class RayCaster {
-public:
-  RayCaster(const Mesh& mesh, double h) : mesh_(mesh) {
-    lo_ = mesh.V.colwise().minCoeff().head<2>().transpose();
-    const Eigen::Vector2d hi = mesh.V.colwise().maxCoeff().head<2>().transpose();
-    nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo_.x()) / h)));
-    ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo_.y()) / h)));
-    cell_ = h;
-    perturb_ = 1e-7 * h;
-    bucket_.resize(static_cast<size_t>(nx_) * static_cast<size_t>(ny_));
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-      for (int k = 0; k < 3; ++k) {
-        x0 = std::min(x0, mesh.V(mesh.F(f, k), 0));
-        x1 = std::max(x1, mesh.V(mesh.F(f, k), 0));
-        y0 = std::min(y0, mesh.V(mesh.F(f, k), 1));
-        y1 = std::max(y1, mesh.V(mesh.F(f, k), 1));
-      }
-      // One cell of margin covers the perturbed rays.
-      for (int i = cx(x0) - 1; i <= cx(x1) + 1; ++i)
-        for (int j = cy(y0) - 1; j <= cy(y1) + 1; ++j)
-          if (i >= 0 && i < nx_ && j >= 0 && j < ny_) bucket_[idx(i, j)].push_back(static_cast<int>(f));
-    }
-  }
-
-  // Crossings (z, sign) of the vertical line through (x, y), sorted by z; false when it grazes an edge.
-  bool crossings(double x, double y, std::vector<std::pair<double, int>>& out) const {
-    out.clear();
-    const int i = cx(x), j = cy(y);
-    if (i < 0 || i >= nx_ || j < 0 || j >= ny_) return true;
-    for (int f : bucket_[idx(i, j)]) {
-      const Eigen::RowVector3d a = mesh_.V.row(mesh_.F(f, 0)), b = mesh_.V.row(mesh_.F(f, 1)),
-                               c = mesh_.V.row(mesh_.F(f, 2));
-      const double area = orient(a, b, c.x(), c.y());
-      if (area == 0) continue; // vertical or degenerate: no crossing
-      const double w0 = orient(b, c, x, y), w1 = orient(c, a, x, y), w2 = orient(a, b, x, y);
-      const double eps = 1e-12 * std::abs(area);
-      if (std::abs(w0) <= eps || std::abs(w1) <= eps || std::abs(w2) <= eps) {
-        if ((w0 >= -eps) == (area > 0) && (w1 >= -eps) == (area > 0) && (w2 >= -eps) == (area > 0)) return false;
-        continue;
-      }
-      if ((w0 > 0) != (area > 0) || (w1 > 0) != (area > 0) || (w2 > 0) != (area > 0)) continue;
-      const double z = (w0 * a.z() + w1 * b.z() + w2 * c.z()) / area;
-      out.emplace_back(z, area > 0 ? 1 : -1);
-    }
-    std::sort(out.begin(), out.end());
-    return true;
-  }
-
-  // Winding numbers at the heights zs (ascending) on the vertical line through (x, y).
-  void winding_column(double x, double y, const std::vector<double>& zs, std::vector<int>& w) const {
-    std::vector<std::pair<double, int>> hits;
-    for (int attempt = 0; attempt < 8; ++attempt) {
-      const double dx = perturb_ * attempt * 0.6180339887, dy = perturb_ * attempt * 0.4142135624;
-      if (crossings(x + dx, y + dy, hits)) break;
-    }
-    w.assign(zs.size(), 0);
-    int above = 0;
-    for (const auto& hit : hits) above += hit.second;
-    size_t h = 0;
-    for (size_t k = 0; k < zs.size(); ++k) {
-      while (h < hits.size() && hits[h].first <= zs[k]) above -= hits[h++].second;
-      w[k] = above;
-    }
-  }
-
-  bool inside(const Eigen::Vector3d& p) const {
-    std::vector<int> w;
-    winding_column(p.x(), p.y(), {p.z()}, w);
-    return w[0] > 0;
-  }
-
-private:
-  static double orient(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b, double x, double y) {
-    return (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
-  }
-  [[nodiscard]] int cx(double x) const { return static_cast<int>(std::floor((x - lo_.x()) / cell_)); }
-  [[nodiscard]] int cy(double y) const { return static_cast<int>(std::floor((y - lo_.y()) / cell_)); }
-  [[nodiscard]] size_t idx(int i, int j) const {
-    return static_cast<size_t>(i) * static_cast<size_t>(ny_) + static_cast<size_t>(j);
-  }
-
-  const Mesh& mesh_;
-  Eigen::Vector2d lo_;
-  int nx_ = 1, ny_ = 1;
-  double cell_ = 1, perturb_ = 0;
-  std::vector<std::vector<int>> bucket_;
-};
-
 Sphere distance_field_maximum(const Mesh& mesh, int voxels_along_longest) {
   const char* what = "maximal_inscribed_sphere (distance_field)";
   if (voxels_along_longest < 4 || voxels_along_longest > 1024)
@@ -309,7 +222,7 @@ Sphere distance_field_maximum(const Mesh& mesh, int voxels_along_longest) {
   // A particle thinner than the grid spacing may leave no voxel centre inside: refine until one is.
   for (int n = voxels_along_longest; seeds.empty() && n <= 8 * voxels_along_longest; n *= 2) {
     h = longest / n;
-    const RayCaster rays(mesh, h);
+    const internal::RayCaster rays(mesh, h);
     Eigen::Array3i dims;
     Eigen::Vector3d start;
     for (int k = 0; k < 3; ++k) {
@@ -344,60 +257,16 @@ Sphere distance_field_maximum(const Mesh& mesh, int voxels_along_longest) {
     if (far) starts.push_back(s);
   }
 
-  const RayCaster rays(mesh, longest / 64);
+  const internal::RayCaster rays(mesh, longest / 64);
   auto f = [&](const Eigen::Vector3d& p) {
     const double d = dist(p);
     return rays.inside(p) ? d : -d;
   };
   Seed best = seeds.front();
   for (const Seed& s0 : starts) {
-    Seed cur = s0;
-    for (double step = 0.5 * h; step > 1e-7 * h; step *= 0.125) {
-      // Nelder–Mead (standard coefficients) maximising the signed distance, restarted with a smaller
-      // simplex: the distance is only piecewise smooth, and restarts escape its kinks.
-      std::array<Eigen::Vector3d, 4> x;
-      std::array<double, 4> fx;
-      x[0] = cur.p;
-      for (int k = 0; k < 3; ++k) x[static_cast<size_t>(k + 1)] = cur.p + step * Eigen::Vector3d::Unit(k);
-      for (size_t k = 0; k < 4; ++k) fx[k] = f(x[k]);
-      for (int iter = 0; iter < 400; ++iter) {
-        std::array<size_t, 4> o{0, 1, 2, 3};
-        std::sort(o.begin(), o.end(), [&](size_t a, size_t b) { return fx[a] > fx[b]; });
-        if (fx[o[0]] - fx[o[3]] <= 1e-13 * longest && (x[o[0]] - x[o[3]]).norm() <= 1e-10 * longest) break;
-        const Eigen::Vector3d centroid = (x[o[0]] + x[o[1]] + x[o[2]]) / 3;
-        const Eigen::Vector3d xr = centroid + (centroid - x[o[3]]);
-        const double fr = f(xr);
-        if (fr > fx[o[0]]) {
-          const Eigen::Vector3d xe = centroid + 2 * (centroid - x[o[3]]);
-          const double fe = f(xe);
-          if (fe > fr) {
-            x[o[3]] = xe;
-            fx[o[3]] = fe;
-          } else {
-            x[o[3]] = xr;
-            fx[o[3]] = fr;
-          }
-        } else if (fr > fx[o[2]]) {
-          x[o[3]] = xr;
-          fx[o[3]] = fr;
-        } else {
-          const Eigen::Vector3d xc = centroid + 0.5 * (x[o[3]] - centroid);
-          const double fc = f(xc);
-          if (fc > fx[o[3]]) {
-            x[o[3]] = xc;
-            fx[o[3]] = fc;
-          } else {
-            for (size_t k = 1; k < 4; ++k) {
-              x[o[k]] = x[o[0]] + 0.5 * (x[o[k]] - x[o[0]]);
-              fx[o[k]] = f(x[o[k]]);
-            }
-          }
-        }
-      }
-      const size_t ib = static_cast<size_t>(std::max_element(fx.begin(), fx.end()) - fx.begin());
-      if (fx[ib] > cur.d) cur = {fx[ib], x[ib]};
-    }
-    if (cur.d > best.d) best = cur;
+    const internal::LocalMaximum m =
+        internal::maximise_nelder_mead(f, s0.p, s0.d, 0.5 * h, 1e-7 * h, 1e-13 * longest, 1e-10 * longest);
+    if (m.value > best.d) best = {m.value, m.point};
   }
   Sphere sphere;
   sphere.center = best.p;
@@ -440,6 +309,7 @@ std::string to_string(InscribedMethod m) {
   case InscribedMethod::Auto: return "auto";
   case InscribedMethod::ChebyshevLp: return "chebyshev_lp";
   case InscribedMethod::DistanceField: return "distance_field";
+  case InscribedMethod::DelaunayBound: return "delaunay_bound";
   }
   return "unknown";
 }
@@ -450,30 +320,57 @@ InscribedSphere maximal_inscribed_sphere(const Mesh& mesh, const InscribedOption
 
 InscribedSphere internal::maximal_inscribed_sphere(const Mesh& mesh, const InscribedOptions& options,
                                                    const SharedPieces& shared) {
-  require_closed_outward(mesh, "maximal_inscribed_sphere");
+  double volume = shared.checked_solid_volume;
+  if (volume > 0) {
+    internal::require_points(mesh.V, 4, "maximal_inscribed_sphere");
+    internal::require_faces(mesh, "maximal_inscribed_sphere");
+  } else {
+    volume = require_closed_outward(mesh, "maximal_inscribed_sphere");
+  }
+  if (!(options.relative_gap >= 1e-12 && options.relative_gap <= 1))
+    throw InvalidInputError("maximal_inscribed_sphere: relative_gap must be in [1e-12, 1], got " +
+                            format(options.relative_gap));
+  if (options.max_samples < 0)
+    throw InvalidInputError("maximal_inscribed_sphere: max_samples must be ≥ 0, got " +
+                            std::to_string(options.max_samples));
   InscribedSphere result;
   result.method = options.method;
   std::optional<ConvexHull> hull;
+  auto delaunay = [&] {
+    const long long n = mesh.V.rows();
+    const long long cap = options.max_samples > 0 ? std::max(options.max_samples, n + 1) : 4 * n + 4000;
+    const internal::DelaunayBoundResult d = internal::delaunay_bound_maximum(mesh, options.relative_gap, cap);
+    result.method = InscribedMethod::DelaunayBound;
+    result.sphere = d.sphere;
+    result.upper_bound = d.upper_bound;
+  };
   try {
     if (options.method == InscribedMethod::Auto) {
       // The hull's Chebyshev ball is the answer exactly when it lies inside the particle: its centre
       // inside (winding number) and no part of the surface closer than its radius. A convexity
       // threshold would not do: a thin crack barely changes the volume but can halve the inscribed
-      // sphere, and float32 files of convex solids miss any tight threshold.
+      // sphere, and float32 files of convex solids miss any tight threshold. But below a convexity
+      // (volume / hull volume) of 0.98 the LP is not tried: its ball then rarely fits, and the Delaunay
+      // bound's answer is within its certified gap anyway.
       hull = shared.hull ? *shared.hull : convex_hull(mesh.V);
-      const Sphere lp = chebyshev_centre(*hull);
-      if (lp_ball_is_inside(mesh, lp)) {
+      std::optional<Sphere> lp;
+      if (volume >= 0.98 * hull->volume) lp = chebyshev_centre(*hull);
+      if (lp && lp_ball_is_inside(mesh, *lp)) {
         result.method = InscribedMethod::ChebyshevLp;
-        result.sphere = lp;
+        result.sphere = *lp;
+        result.upper_bound = lp->radius;
       } else {
-        result.method = InscribedMethod::DistanceField;
-        result.sphere = distance_field_maximum(mesh, options.voxels_along_longest);
+        delaunay();
       }
     } else if (result.method == InscribedMethod::ChebyshevLp) {
       if (!hull) hull = shared.hull ? *shared.hull : convex_hull(mesh.V);
       result.sphere = chebyshev_centre(*hull);
+      result.upper_bound = result.sphere.radius;
+    } else if (result.method == InscribedMethod::DelaunayBound) {
+      delaunay();
     } else {
       result.sphere = distance_field_maximum(mesh, options.voxels_along_longest);
+      result.upper_bound = std::numeric_limits<double>::quiet_NaN();
     }
   } catch (const CGAL::Failure_exception& e) {
     throw SolverError(std::string("maximal_inscribed_sphere: CGAL failed: ") + e.what());

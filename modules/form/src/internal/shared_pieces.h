@@ -14,6 +14,9 @@ namespace grainshape::internal {
 struct SharedPieces {
   const ConvexHull* hull = nullptr;     ///< convex_hull(mesh.V) with default options
   const MassProperties* mass = nullptr; ///< mass_properties(mesh) with default options (double, density 1)
+  /// > 0 when the caller has checked that the mesh is closed and consistently oriented with this
+  /// (positive) signed volume, so the inscribed sphere need not check it again.
+  double checked_solid_volume = 0;
 };
 
 Obb oriented_bounding_box(const Mesh& mesh, const ObbOptions& options, const SharedPieces& shared);
