@@ -26,7 +26,8 @@ pybind11_add_module(grainshape_python MODULE NO_EXTRAS
   src/export.cpp
   src/imaging.cpp
   src/fidelity.cpp
-  src/analysis.cpp)
+  src/analysis.cpp
+  src/sample.cpp)
 set_target_properties(grainshape_python PROPERTIES
   OUTPUT_NAME _grainshape
   LIBRARY_OUTPUT_DIRECTORY ${GRAINSHAPE_PYTHON_DIR}
@@ -41,8 +42,11 @@ target_compile_options(grainshape_python PRIVATE -O1 -Wall -Wextra)
 foreach(m IN LISTS GRAINSHAPE_ALL_MODULES)
   target_link_libraries(grainshape_python PRIVATE grainshape::${m})
 endforeach()
+# src/sample.cpp renders --jsonl records with the JSON library the CLI uses, so the bytes are the CLI's.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(grainshape_python PRIVATE nlohmann_json::nlohmann_json)
 
-set(_grainshape_python_files __init__.py _analysis.py interop.py yade.py)
+set(_grainshape_python_files __init__.py _analysis.py distributed.py interop.py yade.py)
 foreach(f IN LISTS _grainshape_python_files)
   configure_file(grainshape/${f} ${GRAINSHAPE_PYTHON_DIR}/${f} COPYONLY)
   list(APPEND _grainshape_python_installed grainshape/${f})

@@ -35,6 +35,7 @@ void bind_export(py::module_& m);
 void bind_imaging(py::module_& m);
 void bind_fidelity(py::module_& m);
 void bind_analysis(py::module_& m);
+void bind_sample(py::module_& analysis, py::module_& imaging);
 
 /// An n×3 array of finite reals (any real dtype, converted to float64), C-contiguous.
 /// \throw InvalidInputError (a ValueError in Python) naming `what`: wrong rank or shape, not a real dtype,

@@ -70,4 +70,5 @@ PYBIND11_MODULE(_grainshape, m) {
   bind_fidelity(fidelity);
   py::module_ analysis = m.def_submodule("analysis", "analysis module: the per-particle pipeline and its JSON");
   bind_analysis(analysis);
+  bind_sample(analysis, imaging);
 }
