@@ -46,7 +46,7 @@ endforeach()
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(grainshape_python PRIVATE nlohmann_json::nlohmann_json)
 
-set(_grainshape_python_files __init__.py _analysis.py distributed.py interop.py yade.py)
+set(_grainshape_python_files __init__.py _analysis.py dask_cli.py distributed.py interop.py yade.py)
 foreach(f IN LISTS _grainshape_python_files)
   configure_file(grainshape/${f} ${GRAINSHAPE_PYTHON_DIR}/${f} COPYONLY)
   list(APPEND _grainshape_python_installed grainshape/${f})
@@ -54,3 +54,14 @@ endforeach()
 
 install(TARGETS grainshape_python LIBRARY DESTINATION ${GRAINSHAPE_PYTHON_INSTALL_DIR}/grainshape)
 install(FILES ${_grainshape_python_installed} DESTINATION ${GRAINSHAPE_PYTHON_INSTALL_DIR}/grainshape)
+
+# grainshape-dask (docs/distributed.md): a script in build/bin that imports the package from build/python,
+# and one for the install tree that imports it from the installed package folder.
+file(RELATIVE_PATH GRAINSHAPE_DASK_PACKAGE_DIR ${PROJECT_BINARY_DIR}/bin ${PROJECT_BINARY_DIR}/python)
+configure_file(grainshape-dask.in ${PROJECT_BINARY_DIR}/bin/grainshape-dask @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+file(RELATIVE_PATH GRAINSHAPE_DASK_PACKAGE_DIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+  ${CMAKE_INSTALL_PREFIX}/${GRAINSHAPE_PYTHON_INSTALL_DIR})
+configure_file(grainshape-dask.in ${CMAKE_CURRENT_BINARY_DIR}/grainshape-dask.install @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/grainshape-dask.install DESTINATION ${CMAKE_INSTALL_BINDIR}
+  RENAME grainshape-dask)

@@ -25,13 +25,16 @@ that still kills its worker after Dask's ``distributed.scheduler.allowed-failure
 ``crash_rounds`` more rounds is written as one error record, and the run goes on.
 """
 
+import contextlib
 import json
 import math
 import os
 import pathlib
 import re
 import sys
+import tempfile
 import time
+import uuid
 
 __all__ = ["characterise", "info", "clump", "fidelity", "export", "Run", "read_log", "expand_inputs"]
 
@@ -225,8 +228,7 @@ def _do_fidelity(p, hash_, spec):
             write_mesh(f, r.mesh)
             level["file"] = f
         levels.append(level)
-    return {"source": p.source, "name": p.name, "faces_before": p.mesh.faces.shape[0] if hasattr(p.mesh, "faces")
-            else None, "levels": levels}
+    return {"source": p.source, "name": p.name, "faces_before": p.mesh.num_faces, "levels": levels}
 
 
 def _do_export(p, hash_, spec):
@@ -259,13 +261,66 @@ def _load(path, labels, load):
     return _load_input(path, **kw)
 
 
+class _Markers:
+    """Which particle a dead worker process was analysing. Before each particle a worker writes its key to
+    <tmp>/grainshape-dask/<run>/<pid>.running (the written bytes outlive the process); at the start of
+    each task a worker claims the files of dead processes of its host (atomic rename) and reports their
+    keys. So a particle that kills its worker is told from the tasks that merely shared the worker."""
+
+    def __init__(self, run_id):
+        self.dir = os.path.join(tempfile.gettempdir(), "grainshape-dask", run_id)
+        os.makedirs(self.dir, exist_ok=True)
+        self.path = os.path.join(self.dir, f"{os.getpid()}.running")
+
+    def claim_dead(self):
+        found = []
+        for name in os.listdir(self.dir):
+            if not name.endswith(".running"):
+                continue
+            try:
+                os.kill(int(name.split(".")[0]), 0)
+                continue  # alive
+            except ProcessLookupError:
+                pass
+            except (ValueError, PermissionError):
+                continue
+            claimed = os.path.join(self.dir, f"{name}.claimed{os.getpid()}")
+            try:
+                os.rename(os.path.join(self.dir, name), claimed)
+                with open(claimed) as f:
+                    text = f.read()
+                os.remove(claimed)
+                if text:
+                    found.append(json.loads(text))
+            except (OSError, ValueError):
+                continue
+        return found
+
+    def running(self, key):
+        with open(self.path, "w") as f:
+            f.write(json.dumps(key))
+
+    def done(self):
+        with contextlib.suppress(OSError):
+            os.remove(self.path)
+
+
+def _remove_markers(run_id):
+    """After a run, on every worker: its (empty) marker folder."""
+    with contextlib.suppress(OSError):
+        os.rmdir(os.path.join(tempfile.gettempdir(), "grainshape-dask", run_id))
+
+
 def _run_unit(spec, parts, done, keys_only=False):
     """Worker side of one task: every particle of `parts` ((path, labels or None, index or None) each)
-    that `done` (key strings) does not hold. Returns one (source, name, hash, lines, status) per particle
-    in input order, status "ok", "failed", "done" (skipped, lines None) or "source_error"."""
+    that `done` (key strings) does not hold. Returns {"results": one (source, name, hash, lines, status)
+    per particle in input order, status "ok", "failed", "done" (skipped, lines None) or "source_error";
+    "crashed": the keys dead workers of this host were analysing (_Markers)}."""
     from . import analysis as _a
 
     abort_on = os.environ.get(_TEST_ABORT_ENV)
+    markers = _Markers(spec["run_id"]) if spec.get("run_id") else None
+    crashed = markers.claim_dead() if markers else []
     out = []
     for path, labels, index in parts:
         if _key_string(path, "", "") in done:
@@ -284,6 +339,8 @@ def _run_unit(spec, parts, done, keys_only=False):
             if keys_only or _key_string(p.source, p.name, h) in done:
                 out.append((p.source, p.name, h, None, "done"))
                 continue
+            if markers:
+                markers.running([p.source, p.name, h])
             if abort_on and abort_on in p.source:
                 os.abort()
             if spec["op_name"] in ("characterise", "info"):
@@ -295,7 +352,9 @@ def _run_unit(spec, parts, done, keys_only=False):
                     entry, failed = {"source": p.source, "name": p.name, "error": _source_message(p.source, e)}, True
                 lines = _entry_record(p.source, p.name, h, entry)
             out.append((p.source, p.name, h, lines, "failed" if failed else "ok"))
-    return out
+    if markers:
+        markers.done()
+    return {"results": out, "crashed": crashed}
 
 
 # ------------------------------------------------------------------------------------ the client side
@@ -308,7 +367,7 @@ class Run:
     def __init__(self, jsonl):
         self.jsonl = jsonl
         self.particles = self.ok = self.failed = self.crashed = self.resumed = self.unreadable = 0
-        self.tasks = 0
+        self.tasks = self.retried = 0
         self.elapsed = 0.0
         self._lines = {}  # (unit order, position) -> lines
         self._order = []
@@ -325,7 +384,7 @@ class Run:
         return "".join(self._lines[k] for k in sorted(self._lines))
 
     def summary(self):
-        s = (f"{self.particles} particles in {self.elapsed:.1f} s ({self.tasks} tasks): "
+        s = (f"{self.particles} particles in {self.elapsed:.1f} s ({self.tasks} task{'' if self.tasks == 1 else 's'}): "
              f"{self.ok} ok, {self.failed} failed")
         if self.crashed:
             s += f" ({self.crashed} of them killed their worker process)"
@@ -415,13 +474,15 @@ class _DoneIndex(dict):
         return self.by_source.get(source, ())
 
 
-def _run(op_name, inputs, client, *, jsonl, resume, progress, batch, crash_rounds, repair, load, analysis, op):
+def _run(op_name, inputs, client, *, jsonl, resume, progress, batch, crash_rounds, repair, load, analysis, op,
+         echo_errors=True):
     from . import InvalidInputError
 
     if resume and jsonl is None:
         raise InvalidInputError("resume=True needs jsonl= (the log of the run to resume)")
     paths = expand_inputs(inputs)
-    spec = {"op_name": op_name, "load": load, "analysis": analysis, "repair": bool(repair), "op": op}
+    spec = {"op_name": op_name, "load": load, "analysis": analysis, "repair": bool(repair), "op": op,
+            "run_id": uuid.uuid4().hex if client is not None else None}
     if op.get("out"):
         os.makedirs(op["out"], exist_ok=True)
     log = _Log(jsonl, resume)
@@ -430,7 +491,10 @@ def _run(op_name, inputs, client, *, jsonl, resume, progress, batch, crash_round
     bar = _Progress(progress)
     t0 = time.monotonic()
     try:
-        _Scheduler(client, spec, paths, done, log, run, bar, batch, crash_rounds).run()
+        _Scheduler(client, spec, paths, done, log, run, bar, batch, crash_rounds, echo_errors).run()
+        if client is not None:
+            with contextlib.suppress(Exception):
+                client.run(_remove_markers, spec["run_id"])
     finally:
         log.close()
         bar.clear()
@@ -441,13 +505,15 @@ def _run(op_name, inputs, client, *, jsonl, resume, progress, batch, crash_round
 class _Scheduler:
     """Submits the tasks, splits and retries the ones whose workers died, writes what comes back."""
 
-    def __init__(self, client, spec, paths, done, log, run, bar, batch, crash_rounds):
+    def __init__(self, client, spec, paths, done, log, run, bar, batch, crash_rounds, echo_errors):
+        self.echo_errors = echo_errors
         self.client, self.spec, self.paths, self.done = client, spec, paths, done
         self.log, self.run_, self.bar = log, run, bar
         self.threads = _threads(client)
         self.batch = batch
         self.crash_rounds = int(crash_rounds)
         self.written = set()
+        self.crashes = {}  # key string -> times a dead worker was found analysing it
 
     # A unit: (order, parts, round, keys_only); order is a tuple that sorts units in input order.
     def run(self):
@@ -474,7 +540,7 @@ class _Scheduler:
             for i, path in scans:
                 self._add_image(units, i, path, self._scan_local(i, path))
             for u in units:
-                self._deliver(u, _run_unit(self.spec, u[1], _done_subset(self.done, u[1]), u[3]))
+                self._deliver(u, _run_unit(self.spec, u[1], _done_subset(self.done, u[1]), u[3]))  # no probes here
             return
         pending = {}
         from distributed import as_completed
@@ -569,13 +635,12 @@ class _Scheduler:
                                    f"(a crash in native code?); not retried further")
             return []
         if len(parts) > 1:
-            return [(order + (j,), [p], 0, False) for j, p in enumerate(parts)]
+            return [(order + (j,), [p], rnd, False) for j, p in enumerate(parts)]
         path, labels, index = parts[0]
         if labels is not None and len(labels) > 1:
-            return [(order + (j,), [(path, [lab], None)], 0, False) for j, lab in enumerate(labels)]
-        if rnd < self.crash_rounds:
-            return [(order, parts, rnd + 1, False)]
-        # One input part killed its worker every time: which particle? Read it without analysing.
+            return [(order + (j,), [(path, [lab], None)], rnd, False) for j, lab in enumerate(labels)]
+        # One input part: read it without analysing (which also collects the reports of dead workers),
+        # then report the particles that were seen killing a worker and retry the others.
         return [(order, parts, rnd, True)]
 
     def _source_error(self, i, path, error):
@@ -585,22 +650,46 @@ class _Scheduler:
         self._write((i, -1), path, "", "", lines)
         self.run_.unreadable += 1
 
-    def _deliver(self, u, results):
-        """Writes a task's records; returns the tasks it leads to (a probe's particles, one each)."""
+    def _deliver(self, u, returned):
+        """Writes a task's records; returns the tasks it leads to (after a probe: the particles to retry)."""
+        order, parts, rnd, keys_only = u
+        for key in returned["crashed"]:
+            ks = _key_string(*key)
+            self.crashes[ks] = self.crashes.get(ks, 0) + 1
+        results = returned["results"]
+        if keys_only:
+            retry, keep = [], []
+            path, labels, index = parts[0]
+            fresh = [j for j, r in enumerate(results) if r[4] == "done" and _key_string(*r[:3]) not in self.done]
+            for j in fresh:
+                ks = _key_string(*results[j][:3])
+                if self.crashes.get(ks, 0) > 0 or (len(fresh) == 1 and rnd >= self.crash_rounds):
+                    keep.append(j)  # seen killing its worker, or out of rounds: its error record
+                elif len(fresh) == 1:
+                    retry.append((order, parts, rnd + 1, False))
+                else:
+                    retry.append((order + (j,), [(path, None, j)], rnd + 1, False))
+            results = [r if j in keep or r[4] != "done" or _key_string(*r[:3]) in self.done else None
+                       for j, r in enumerate(results)]
+            self.run_.retried += len(retry)
+            self._deliver_results(u, results)
+            return retry
+        self._deliver_results(u, results)
+        return []
+
+    def _deliver_results(self, u, results):
         from . import analysis as _a
 
         order, parts, rnd, keys_only = u
-        if keys_only:
-            fresh = [j for j, r in enumerate(results) if r[4] == "done" and _key_string(*r[:3]) not in self.done]
-            path, labels, index = parts[0]
-            if labels is None and index is None and len(fresh) > 1:  # several particles: find the one
-                return [(order + (j,), [(path, None, j)], 0, False) for j in fresh]
-        for j, (source, name, h, lines, status) in enumerate(results):
+        for j, r in enumerate(results):
+            if r is None:  # retried
+                continue
+            source, name, h, lines, status = r
             pos = order + (j,)
             ks = _key_string(source, name, h)
             if status == "done" and keys_only and ks not in self.done:
-                message = (f"the worker process analysing it died every time ({self._attempts()} attempts; a crash "
-                           f"in native code?); not retried further")
+                message = ("the worker process analysing it died every time it ran (a crash in native code?); "
+                           "not retried further")
                 if self.spec["op_name"] in ("characterise", "info"):
                     lines = _a.error_record(source, name, h, message, _analysis_options(self.spec["analysis"]))
                 else:
@@ -629,15 +718,6 @@ class _Scheduler:
             self.bar.tick(1)
         return []
 
-    def _attempts(self):
-        try:
-            import dask
-
-            per = int(dask.config.get("distributed.scheduler.allowed-failures")) + 1
-        except Exception:
-            per = 4
-        return per * (self.crash_rounds + 1)
-
     def _write(self, pos, source, name, h, lines):
         ks = _key_string(source, name, h)
         if ks in self.written:  # the same particle from two tasks (an input given twice): written once
@@ -645,6 +725,13 @@ class _Scheduler:
         self.written.add(ks)
         self.log.write(lines)
         self.run_._add(pos, lines)
+        if self.echo_errors:  # as the CLI: "grainshape: <message>" on stderr, whatever the progress bar
+            for line in lines.splitlines():
+                r = json.loads(line)
+                message = r.get("source_error", r.get("error"))
+                if message:
+                    self.bar.clear()
+                    print(f"grainshape: {message}", file=sys.stderr)
 
 
 # --------------------------------------------------------------------------------------- public calls

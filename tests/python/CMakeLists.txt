@@ -10,6 +10,14 @@ foreach(t IN LISTS _py_tests)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRAINSHAPE_CLI=$<TARGET_FILE:grainshape_cli>;GRAINSHAPE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
 endforeach()
 
+# grainshape.distributed on a LocalCluster (python3-distributed): each test has its own time bound; the
+# whole file stays within about a minute on 2 cores.
+add_test(NAME python.test_distributed
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_distributed.py
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python.test_distributed PROPERTIES LABELS python TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRAINSHAPE_CLI=$<TARGET_FILE:grainshape_cli>;GRAINSHAPE_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
+
 # grainshape.yade inside YADE's Python (Debian's yade uses the system python3): label engines.
 find_program(GRAINSHAPE_YADE yade)
 if(GRAINSHAPE_YADE)
