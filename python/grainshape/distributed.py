@@ -77,9 +77,9 @@ def _key_string(source, name, hash_):
 
 
 def read_log(path):
-    """The complete records of a JSONL log, as ``grainshape characterise --resume`` reads it
-    (apps' sample_run, docs/cli.md): {key string: [lines]} and the byte length of the complete part
-    (a torn last line, or the first components of a repaired particle, follow it and are redone)."""
+    """The complete particles of a JSONL log, as ``grainshape characterise --resume`` reads it (docs/cli.md,
+    "Runs over many particles"): {key string: number of records} and the byte length of the complete
+    part (a torn last line, or the first components of a repaired particle, follow it and are redone)."""
     done, keep, pos = {}, 0, 0
     data = pathlib.Path(path).read_bytes()
     pending_key, pending = None, []
@@ -100,9 +100,9 @@ def read_log(path):
         parts = k.get("parts", 1)
         if ks != pending_key:
             pending_key, pending = ks, []
-        pending.append(line.decode("utf-8", "replace"))
+        pending.append(1)
         if len(pending) == parts:
-            done[ks] = pending
+            done[ks] = parts
             pending_key, pending = None, []
             keep = pos
     return done, keep
@@ -153,7 +153,8 @@ def _analysis_options(analysis):
 
 
 def _scan_image(path, load):
-    """(label, voxel_count) of each label a run of this image analyses (min_voxels and labels applied)."""
+    """(label, voxel_count, first z, last z) of each label a run of this image analyses (min_voxels and
+    labels applied)."""
     from . import imaging
 
     vs = load.get("voxel_size")
@@ -161,7 +162,7 @@ def _scan_image(path, load):
         vs = [float(vs)] * 3 if isinstance(vs, (int, float)) else [float(v) for v in vs]
     stats = imaging.label_statistics_of_file(path, vs)
     only = set(load["labels"]) if load.get("labels") else None
-    return [(s.label, s.voxel_count) for s in stats
+    return [(s.label, s.voxel_count, s.box_min[2], s.box_max[2]) for s in stats
             if s.voxel_count >= load.get("min_voxels", 1) and (only is None or s.label in only)]
 
 
@@ -318,6 +319,7 @@ def _run_unit(spec, parts, done, keys_only=False):
     "crashed": the keys dead workers of this host were analysing (_Markers)}."""
     from . import analysis as _a
 
+    t0, c0 = time.perf_counter(), time.thread_time()
     abort_on = os.environ.get(_TEST_ABORT_ENV)
     markers = _Markers(spec["run_id"]) if spec.get("run_id") else None
     crashed = markers.claim_dead() if markers else []
@@ -354,34 +356,49 @@ def _run_unit(spec, parts, done, keys_only=False):
             out.append((p.source, p.name, h, lines, "failed" if failed else "ok"))
     if markers:
         markers.done()
-    return {"results": out, "crashed": crashed}
+    return {"results": out, "crashed": crashed, "seconds": time.perf_counter() - t0, "cpu": time.thread_time() - c0}
 
 
 # ------------------------------------------------------------------------------------ the client side
 
 
 class Run:
-    """What a run did: counts, the log path, and the records ({key string: lines}) of this run and the
-    resumed ones, in input order by ``records()``."""
+    """What a run did: counts (particles, ok, failed, crashed: killed their worker, resumed, unreadable
+    inputs, tasks, retried), elapsed seconds, task_seconds / task_cpu (wall and CPU time summed over the
+    tasks that returned), and the records of this run and the resumed ones in input order (``lines()``,
+    ``records()``)."""
 
     def __init__(self, jsonl):
         self.jsonl = jsonl
         self.particles = self.ok = self.failed = self.crashed = self.resumed = self.unreadable = 0
         self.tasks = self.retried = 0
         self.elapsed = 0.0
-        self._lines = {}  # (unit order, position) -> lines
-        self._order = []
+        self.task_seconds = self.task_cpu = 0.0  # summed over the tasks that returned: wall and CPU time in them
+        self._pos = {}  # key string -> position in input order
+        self._lines = {}  # key string -> lines, without a log only (with one, the log holds them)
 
-    def _add(self, order, lines):
-        self._lines[order] = lines
+    def _add(self, pos, key, lines=None):
+        self._pos[key] = pos
+        if self.jsonl is None and lines is not None:
+            self._lines[key] = lines
+
+    def lines(self):
+        """The JSONL text of the run in input order (what the CLI would have written, run serially): from
+        the log when there is one (read whole: for very large runs, read the log yourself)."""
+        lines = self._lines
+        if self.jsonl is not None:
+            lines = {}
+            with open(self.jsonl, encoding="utf-8") as f:
+                for line in f:
+                    k = json.loads(line)["key"]
+                    ks = _key_string(k["source"], k["name"], k["hash"])
+                    lines[ks] = lines.get(ks, "") + line
+        last = (float("inf"),)
+        return "".join(lines[k] for k in sorted(lines, key=lambda k: self._pos.get(k, last)))
 
     def records(self):
         """Every record of the run as dicts, in input order (inputs, then particles within each)."""
-        return [json.loads(line) for k in sorted(self._lines) for line in self._lines[k].splitlines()]
-
-    def lines(self):
-        """The JSONL text of the run in input order (what the CLI would have written, run serially)."""
-        return "".join(self._lines[k] for k in sorted(self._lines))
+        return [json.loads(line) for line in self.lines().splitlines()]
 
     def summary(self):
         s = (f"{self.particles} particles in {self.elapsed:.1f} s ({self.tasks} task{'' if self.tasks == 1 else 's'}): "
@@ -594,20 +611,21 @@ class _Scheduler:
             self._source_error(i, path, "no labels to mesh (all background, filtered or below --min-voxels)")
             return
         self.bar.total += len(labels)
-        # Label ranges: about four tasks per worker thread, sized by voxel count (the meshing and most
-        # of the analysis grow with it), at most `batch` labels each.
+        # Label ranges: about four tasks per worker thread, sized by voxel count (the meshing and most of
+        # the analysis grow with it), at most `batch` labels each, taken in order of their first slice so
+        # that a task's labels lie in few slices (the loader reads only the slices its labels span).
         per = self._size(len(labels))
-        total = sum(v for _, v in labels)
+        total = sum(v for _, v, _, _ in labels)
         target = total / max(1, math.ceil(len(labels) / per))
         cur, acc, k = [], 0, 0
-        for label, voxels in labels:
+        for label, voxels, _, _ in sorted(labels, key=lambda t: (t[2], t[0])):
             cur.append(label)
             acc += voxels
             if acc >= target or len(cur) >= per:
-                units.append(((i, k), [(path, cur, None)], 0, False))
+                units.append(((i, k), [(path, sorted(cur), None)], 0, False))
                 cur, acc, k = [], 0, k + 1
         if cur:
-            units.append(((i, k), [(path, cur, None)], 0, False))
+            units.append(((i, k), [(path, sorted(cur), None)], 0, False))
 
     def _submit(self, ac, pending, u):
         order, parts, rnd, keys_only = u
@@ -653,6 +671,8 @@ class _Scheduler:
     def _deliver(self, u, returned):
         """Writes a task's records; returns the tasks it leads to (after a probe: the particles to retry)."""
         order, parts, rnd, keys_only = u
+        self.run_.task_seconds += returned.get("seconds", 0.0)
+        self.run_.task_cpu += returned.get("cpu", 0.0)
         for key in returned["crashed"]:
             ks = _key_string(*key)
             self.crashes[ks] = self.crashes.get(ks, 0) + 1
@@ -685,7 +705,9 @@ class _Scheduler:
             if r is None:  # retried
                 continue
             source, name, h, lines, status = r
-            pos = order + (j,)
+            # In input order: a labelled image's particles by label (its tasks hold label ranges by slice).
+            label = name[6:] if parts[0][1] is not None and name.startswith("label ") else ""
+            pos = (order[0], -2, int(label)) if label.isdigit() else order + (j,)
             ks = _key_string(source, name, h)
             if status == "done" and keys_only and ks not in self.done:
                 message = ("the worker process analysing it died every time it ran (a crash in native code?); "
@@ -699,7 +721,7 @@ class _Scheduler:
                 status = "failed"
             if status == "done":
                 if ks in self.done:
-                    self.run_._add(pos, "".join(self.done[ks]))
+                    self.run_._add(pos, ks)
                     if name or h:
                         self.run_.resumed += 1
                         self.run_.particles += 1
@@ -724,7 +746,7 @@ class _Scheduler:
             return
         self.written.add(ks)
         self.log.write(lines)
-        self.run_._add(pos, lines)
+        self.run_._add(pos, ks, lines)
         if self.echo_errors:  # as the CLI: "grainshape: <message>" on stderr, whatever the progress bar
             for line in lines.splitlines():
                 r = json.loads(line)

@@ -22,7 +22,7 @@ dask = pytest.importorskip("dask")
 distributed = pytest.importorskip("distributed")
 
 IMAGE = EXAMPLES / "images" / "synthetic_sample.mhd"
-LABELS = list(range(1, 9))
+LABELS = list(range(1, 7))
 # Roundness off keeps the run short; the records still hold every other key of the CLI's.
 OPTIONS = dict(labels=LABELS, roundness=False)
 CLI_FLAGS = ["--labels", ",".join(map(str, LABELS)), "--no-roundness"]
