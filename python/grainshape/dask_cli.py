@@ -45,6 +45,7 @@ def parser():
         c.add_argument("files", nargs="+", help="mesh files, folders of them, labelled images, tet meshes, point clouds")
         where = c.add_mutually_exclusive_group(required=True)
         where.add_argument("--scheduler", metavar="ADDRESS", help="the Dask scheduler, e.g. tcp://10.0.0.1:8786")
+        where.add_argument("--scheduler-file", metavar="PATH", help="the scheduler's file (dask scheduler --scheduler-file)")
         where.add_argument("--local", metavar="N", type=int, help="start a LocalCluster of N worker processes here")
         c.add_argument("--threads-per-worker", type=int, default=1, help="with --local (default 1)")
         c.add_argument("--jsonl", metavar="PATH", help="the log: one record per particle as it finishes")
@@ -116,6 +117,8 @@ def main(argv=None):
             cluster = LocalCluster(n_workers=a.local, threads_per_worker=a.threads_per_worker, processes=True,
                                    host="127.0.0.1", dashboard_address=None)
             client = Client(cluster)
+        elif a.scheduler_file:
+            client = Client(scheduler_file=a.scheduler_file, timeout="60s")
         else:
             client = Client(a.scheduler, timeout="60s")
         with client:

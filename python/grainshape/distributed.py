@@ -33,6 +33,7 @@ import pathlib
 import re
 import sys
 import tempfile
+import threading
 import time
 import uuid
 
@@ -177,7 +178,9 @@ def _safe(text):
 
 
 def _particle_file(out, source, name, hash_, suffix):
-    stem = _safe(pathlib.Path(source).stem) + ("_" + _safe(name) if name else "")
+    stem = _safe(pathlib.Path(source).stem)
+    if name and _safe(name) != stem:
+        stem += "_" + _safe(name)
     return str(pathlib.Path(out) / f"{stem}_{hash_[:8]}{suffix}")
 
 
@@ -236,11 +239,17 @@ def _do_export(p, hash_, spec):
     from . import export as _export
     from . import write_export
 
+    from . import generate_clump
+
     o = dict(spec["op"])
-    target, out = o.pop("target"), o.pop("out")
-    suffix = _export.export_target(target).suffix
-    f = _particle_file(out, p.source, p.name, hash_, suffix)
-    r = write_export(target, f, [p], name=_safe(p.name or pathlib.Path(p.source).stem), **o)
+    target, out, clump_options = o.pop("target"), o.pop("out"), o.pop("clump", None)
+    t = _export.export_target(target)
+    f = _particle_file(out, p.source, p.name, hash_, t.suffix)
+    clumps = []
+    if t.takes_clumps and (clump_options is not None or not t.takes_meshes):
+        clumps = [generate_clump(p.mesh, **(clump_options or {}))]
+    particles = [p] if t.takes_meshes and not clumps else []
+    r = write_export(target, f, particles, clumps, name=_safe(p.name or pathlib.Path(p.source).stem), **o)
     e = r.particles[0]
     return {"source": p.source, "name": p.name,
             "export": {"target": target, "files": list(r.files), "volume": e.volume, "mass": e.mass,
@@ -264,14 +273,14 @@ def _load(path, labels, load):
 
 class _Markers:
     """Which particle a dead worker process was analysing. Before each particle a worker writes its key to
-    <tmp>/grainshape-dask/<run>/<pid>.running (the written bytes outlive the process); at the start of
+    <tmp>/grainshape-dask/<run>/<pid>-<thread>.running (the written bytes outlive the process); at the start of
     each task a worker claims the files of dead processes of its host (atomic rename) and reports their
     keys. So a particle that kills its worker is told from the tasks that merely shared the worker."""
 
     def __init__(self, run_id):
         self.dir = os.path.join(tempfile.gettempdir(), "grainshape-dask", run_id)
         os.makedirs(self.dir, exist_ok=True)
-        self.path = os.path.join(self.dir, f"{os.getpid()}.running")
+        self.path = os.path.join(self.dir, f"{os.getpid()}-{threading.get_ident()}.running")
 
     def claim_dead(self):
         found = []
@@ -279,13 +288,13 @@ class _Markers:
             if not name.endswith(".running"):
                 continue
             try:
-                os.kill(int(name.split(".")[0]), 0)
+                os.kill(int(name.split("-")[0]), 0)
                 continue  # alive
             except ProcessLookupError:
                 pass
             except (ValueError, PermissionError):
                 continue
-            claimed = os.path.join(self.dir, f"{name}.claimed{os.getpid()}")
+            claimed = os.path.join(self.dir, f"{name}.claimed{os.getpid()}-{threading.get_ident()}")
             try:
                 os.rename(os.path.join(self.dir, name), claimed)
                 with open(claimed) as f:
@@ -324,38 +333,40 @@ def _run_unit(spec, parts, done, keys_only=False):
     markers = _Markers(spec["run_id"]) if spec.get("run_id") else None
     crashed = markers.claim_dead() if markers else []
     out = []
-    for path, labels, index in parts:
-        if _key_string(path, "", "") in done:
-            out.append((path, "", "", None, "done"))
-            continue
-        try:
-            loaded = _load(path, labels, spec["load"])
-        except Exception as e:  # the input's own problem: one record, as the CLI writes it
-            out.append((path, "", "", _a.source_error_record(path, _source_message(path, e)), "source_error"))
-            continue
-        items = list(zip(loaded.particles, loaded.info))
-        if index is not None:
-            items = items[index:index + 1]
-        for p, info in items:
-            h = _a.geometry_hash(p.mesh)
-            if keys_only or _key_string(p.source, p.name, h) in done:
-                out.append((p.source, p.name, h, None, "done"))
+    try:
+        for path, labels, index in parts:
+            if _key_string(path, "", "") in done:
+                out.append((path, "", "", None, "done"))
                 continue
-            if markers:
-                markers.running([p.source, p.name, h])
-            if abort_on and abort_on in p.source:
-                os.abort()
-            if spec["op_name"] in ("characterise", "info"):
-                _, lines, failed = _a.particle_records(p, _analysis_options(spec["analysis"]), info, spec["repair"])
-            else:
-                try:
-                    entry, failed = _OPERATIONS[spec["op_name"]](p, h, spec), False
-                except Exception as e:  # one particle's failure is its error record
-                    entry, failed = {"source": p.source, "name": p.name, "error": _source_message(p.source, e)}, True
-                lines = _entry_record(p.source, p.name, h, entry)
-            out.append((p.source, p.name, h, lines, "failed" if failed else "ok"))
-    if markers:
-        markers.done()
+            try:
+                loaded = _load(path, labels, spec["load"])
+            except Exception as e:  # the input's own problem: one record, as the CLI writes it
+                out.append((path, "", "", _a.source_error_record(path, _source_message(path, e)), "source_error"))
+                continue
+            items = list(zip(loaded.particles, loaded.info))
+            if index is not None:
+                items = items[index:index + 1]
+            for p, info in items:
+                h = _a.geometry_hash(p.mesh)
+                if keys_only or _key_string(p.source, p.name, h) in done:
+                    out.append((p.source, p.name, h, None, "done"))
+                    continue
+                if markers:
+                    markers.running([p.source, p.name, h])
+                if abort_on and abort_on in p.source:
+                    os.abort()
+                if spec["op_name"] in ("characterise", "info"):
+                    _, lines, failed = _a.particle_records(p, _analysis_options(spec["analysis"]), info, spec["repair"])
+                else:
+                    try:
+                        entry, failed = _OPERATIONS[spec["op_name"]](p, h, spec), False
+                    except Exception as e:  # one particle's failure is its error record
+                        entry, failed = {"source": p.source, "name": p.name, "error": _source_message(p.source, e)}, True
+                    lines = _entry_record(p.source, p.name, h, entry)
+                out.append((p.source, p.name, h, lines, "failed" if failed else "ok"))
+    finally:
+        if markers:
+            markers.done()
     return {"results": out, "crashed": crashed, "seconds": time.perf_counter() - t0, "cpu": time.thread_time() - c0}
 
 
@@ -823,7 +834,9 @@ def export(inputs, client=None, *, target, out, input_unit, density, jsonl=None,
            batch=None, crash_rounds=1, **options):
     """Every particle written for an export target (grainshape.write_export: target, input_unit, density,
     output_unit, original_pose, target_options) as its own file in folder `out`, with a record per
-    particle (files, volume, mass, centroid, principal moments)."""
+    particle (files, volume, mass, centroid, principal moments). Targets of clumps get the particle's
+    clump, made with the keywords of ``clump=dict(method=..., spheres=...)`` (generate_clump's defaults
+    when absent)."""
     load, _ = _split_options(options)
     op = dict(options, target=target, out=str(out), input_unit=input_unit, density=density)
     return _run("export", inputs, client, jsonl=jsonl, resume=resume, progress=progress, batch=batch,

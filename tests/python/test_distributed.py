@@ -212,13 +212,15 @@ def test_resume_after_client_killed(tmp_path, serial):
     assert run.lines() == serial
 
 
-def test_clump_and_fidelity_cluster_equals_local(tmp_path):
+def test_clump_fidelity_export_cluster_equals_local(tmp_path):
     files = [str(g) for g in GRAINS[:3]]
     with time_bound(120), local_cluster() as client:
         for name, call in (("clump", lambda c, j, o: gd.clump(files, c, jsonl=j, out=o, method="favier", spheres=4,
                                                             progress=False)),
                            ("fidelity", lambda c, j, o: gd.fidelity(files, c, jsonl=j, out=o, faces=[60, 30],
-                                                                    progress=False))):
+                                                                    progress=False)),
+                           ("export", lambda c, j, o: gd.export(files, c, jsonl=j, out=o, target="vtk", input_unit="mm",
+                                                                density=2650, progress=False))):
             here = call(None, str(tmp_path / f"{name}_here.jsonl"), str(tmp_path / f"{name}_here"))
             there = call(client, str(tmp_path / f"{name}_dask.jsonl"), str(tmp_path / f"{name}_dask"))
             a = (tmp_path / f"{name}_here.jsonl").read_text().replace(f"{name}_here", "OUT")
@@ -234,3 +236,8 @@ def test_clump_and_fidelity_cluster_equals_local(tmp_path):
     for x in (tmp_path / "fidelity_dask.jsonl").read_text().splitlines():
         levels = json.loads(x)["levels"]
         assert [lv["faces"] <= lv["target_faces"] for lv in levels] == [True, True]
+    # Exported in kg/m: the mass is the density times the volume (mm^3 to m^3).
+    for x in (tmp_path / "export_dask.jsonl").read_text().splitlines():
+        e = json.loads(x)["export"]
+        assert e["mass"] == pytest.approx(2650 * e["volume"], rel=1e-12)
+        assert all(os.path.getsize(f) > 0 for f in e["files"])
