@@ -45,7 +45,7 @@ _FOLDER_SUFFIXES = {".stl", ".obj", ".ply", ".off", ".tif", ".tiff", ".mhd", ".m
                     ".msh", ".inp", ".vtk", ".vtu", ".xyz", ".pwn"}
 _LOAD_KEYS = ("voxel_size", "min_voxels", "labels", "surface", "reconstruction", "neighbours")
 # Test-only: a worker aborts (os.abort) before analysing a particle whose source contains this text, to
-# stand for a native crash. Read in the worker process; not part of the API (tests/python).
+# stand for a native crash ("raise:TEXT": raises instead). Read in the worker process; not part of the API.
 _TEST_ABORT_ENV = "GRAINSHAPE_DISTRIBUTED_TEST_ABORT"
 
 
@@ -353,7 +353,9 @@ def _run_unit(spec, parts, done, keys_only=False):
                     continue
                 if markers:
                     markers.running([p.source, p.name, h])
-                if abort_on and abort_on in p.source:
+                if abort_on and abort_on.removeprefix("raise:") in p.source:
+                    if abort_on.startswith("raise:"):
+                        raise RuntimeError("test-only failure")
                     os.abort()
                 if spec["op_name"] in ("characterise", "info"):
                     _, lines, failed = _a.particle_records(p, _analysis_options(spec["analysis"]), info, spec["repair"])
@@ -461,6 +463,15 @@ def _clock(s):
     return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60:02d}:{s % 60:02d}"
 
 
+def _failure_text(error, doing):
+    """Why a task gave up: its worker process died every time (Dask's KilledWorker), or what it raised."""
+    from distributed.scheduler import KilledWorker
+
+    if isinstance(error, KilledWorker):
+        return f"the worker process {doing} died every time it ran (a crash in native code?); not retried further"
+    return f"{doing} failed in the worker: {type(error).__name__}: {error}"
+
+
 def _threads(client):
     if client is None:
         return 1
@@ -490,7 +501,7 @@ def _done_subset(done, parts):
 
 
 class _DoneIndex(dict):
-    """{key string: lines} with the keys grouped by source."""
+    """{key string: number of records} of a log, with the keys grouped by source."""
 
     def __init__(self, done):
         super().__init__(done)
@@ -542,6 +553,7 @@ class _Scheduler:
         self.crash_rounds = int(crash_rounds)
         self.written = set()
         self.crashes = {}  # key string -> times a dead worker was found analysing it
+        self.errors = {}  # unit order -> why its task raised (not a dead worker)
 
     # A unit: (order, parts, round, keys_only); order is a tuple that sorts units in input order.
     def run(self):
@@ -586,7 +598,7 @@ class _Scheduler:
                 _, i, path = what
                 new = []
                 if f.status == "error":
-                    self._source_error(i, path, f.exception())
+                    self._source_error(i, path, _failure_text(f.exception(), "reading it"))
                 else:
                     self._add_image(new, i, path, f.result())
                 for u in new:
@@ -648,20 +660,17 @@ class _Scheduler:
         ac.add(f)
 
     def _after_failure(self, u, error):
-        """A task failed: its worker died too often (KilledWorker) — split it, retry it alone, or report
-        it — or the task raised (a bug or an environment problem: reported for each of its inputs)."""
+        """A task failed — its worker died too often (KilledWorker) or it raised: split it down to one input
+        part, then probe that part for its particles' keys (_deliver decides which to report)."""
         from distributed.scheduler import KilledWorker
 
         order, parts, rnd, keys_only = u
-        if not isinstance(error, KilledWorker):
-            for path, _, _ in parts:
-                self._source_error(order[0], path, f"the task failed: {type(error).__name__}: {error}")
-            return []
-        if keys_only:  # reading the input itself kills the worker
+        if not isinstance(error, KilledWorker):  # the task raised: narrowed down as a crash, then reported
+            self.errors[order] = _failure_text(error, "analysing it")
+        if keys_only:  # reading the input itself fails or kills the worker
             for path, labels, index in parts:
                 what = f" [label {labels[0]}]" if labels else f" [particle {index + 1}]" if index is not None else ""
-                self._source_error(order[0], path, f"reading it{what} killed the worker process every time "
-                                   f"(a crash in native code?); not retried further")
+                self._source_error(order[0], path, _failure_text(error, f"reading it{what}"))
             return []
         if len(parts) > 1:
             return [(order + (j,), [p], rnd, False) for j, p in enumerate(parts)]
@@ -694,7 +703,8 @@ class _Scheduler:
             fresh = [j for j, r in enumerate(results) if r[4] == "done" and _key_string(*r[:3]) not in self.done]
             for j in fresh:
                 ks = _key_string(*results[j][:3])
-                if self.crashes.get(ks, 0) > 0 or (len(fresh) == 1 and rnd >= self.crash_rounds):
+                if (self.crashes.get(ks, 0) > 0 or order in self.errors or
+                        (len(fresh) == 1 and rnd >= self.crash_rounds)):
                     keep.append(j)  # seen killing its worker, or out of rounds: its error record
                 elif len(fresh) == 1:
                     retry.append((order, parts, rnd + 1, False))
@@ -721,8 +731,8 @@ class _Scheduler:
             pos = (order[0], -2, int(label)) if label.isdigit() else order + (j,)
             ks = _key_string(source, name, h)
             if status == "done" and keys_only and ks not in self.done:
-                message = ("the worker process analysing it died every time it ran (a crash in native code?); "
-                           "not retried further")
+                message = self.errors.get(order, "the worker process analysing it died every time it ran (a crash "
+                                                 "in native code?); not retried further")
                 if self.spec["op_name"] in ("characterise", "info"):
                     lines = _a.error_record(source, name, h, message, _analysis_options(self.spec["analysis"]))
                 else:
