@@ -31,6 +31,7 @@ import math
 import os
 import pathlib
 import re
+import shutil
 import sys
 import tempfile
 import threading
@@ -316,9 +317,8 @@ class _Markers:
 
 
 def _remove_markers(run_id):
-    """After a run, on every worker: its (empty) marker folder."""
-    with contextlib.suppress(OSError):
-        os.rmdir(os.path.join(tempfile.gettempdir(), "grainshape-dask", run_id))
+    """After a run, on every worker: the run's marker folder (what is left in it is of dead processes)."""
+    shutil.rmtree(os.path.join(tempfile.gettempdir(), "grainshape-dask", run_id), ignore_errors=True)
 
 
 def _run_unit(spec, parts, done, keys_only=False):

@@ -69,6 +69,15 @@ def local_cluster(allowed_failures=None, env=None):
                 os.environ[k] = v
 
 
+@pytest.fixture(autouse=True)
+def worker_tmp(tmp_path, monkeypatch):
+    """The workers' temporary files (Dask's worker space, the crash markers) in the test's own folder."""
+    d = tmp_path / "workers"
+    d.mkdir()
+    monkeypatch.setenv("TMPDIR", str(d))
+    return d
+
+
 @pytest.fixture(scope="module")
 def serial(tmp_path_factory):
     """The serial CLI run (--jobs 1) of the same inputs and options: its JSONL text, in input order."""
