@@ -1,6 +1,6 @@
 // Maximal inscribed sphere: exact Chebyshev LP for cubes, boxes and Platonic solids (SHAPE's voxel
 // method gave 0.51 for the unit cube), ellipsoids under random poses within the tessellation gap,
-// the thesis torus by the Delaunay bound and the distance field, SHAPE's Dodecahedron, and error paths.
+// the thesis torus by the Delaunay bound and the distance field, rotated fine tessellations by the LP, SHAPE's Dodecahedron, and error paths.
 #include "form/test_solids.h"
 
 #include <grainshape/core/exceptions.h>
@@ -17,6 +17,9 @@
 #include <utility>
 #include <random>
 #include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 using namespace grainshape;
 using Catch::Matchers::WithinAbs;
@@ -178,4 +181,44 @@ TEST_CASE("inscribed sphere: empty, non-finite, open and inward meshes throw", "
   REQUIRE_THROWS_AS(inscribed(test::reversed(box(1, 1, 1, 2))), TopologyError);
   REQUIRE_THROWS_AS(inscribed(test::flat_sheet(4, true)), TopologyError);
   REQUIRE_THROWS_AS(inscribed(box(1, 1, 1, 1), InscribedMethod::DistanceField, 2), InvalidInputError);
+}
+
+TEST_CASE("Chebyshev LP: analytic solids, rotated, at several resolutions, never fail", "[inscribed_sphere]") {
+  // Rotated, finely tessellated flat faces yield hull triangles whose corners are collinear in double;
+  // their zero normal once became the constraint 0·x + r ≤ 0 ("the hull has no interior"). Truth: a
+  // 2 × 1 × 0.5 box has r = 0.25; a prism over a regular n-gon of circumradius 1 and height 2 has
+  // r = cos(π/n); a centrally symmetric convex polyhedron (icosphere, ellipsoid) the smallest distance
+  // from its centre to a face plane.
+  auto face_plane_inradius = [](const Mesh& m) {
+    double r = 1e300;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+      const Eigen::Vector3d a = m.V.row(m.F(f, 0)).transpose(), b = m.V.row(m.F(f, 1)).transpose(),
+                            c = m.V.row(m.F(f, 2)).transpose();
+      r = std::min(r, std::abs((b - a).cross(c - a).normalized().dot(a)));
+    }
+    return r;
+  };
+  struct Case {
+    Mesh mesh;
+    double radius;
+  };
+  std::vector<Case> cases;
+  for (int n : {1, 8, 32}) cases.push_back({box(2, 1, 0.5, n), 0.25});
+  for (int n : {64, 256}) cases.push_back({cylinder(1, 2, n, 8), std::cos(std::numbers::pi / n)});
+  for (int s : {2, 4}) {
+    const Mesh m = icosphere(1, s);
+    cases.push_back({m, face_plane_inradius(m)});
+  }
+  const Mesh e = ellipsoid(3, 2, 1, 3);
+  cases.push_back({e, face_plane_inradius(e)});
+  std::mt19937_64 rng(3);
+  for (const Case& c : cases)
+    for (int k = 0; k < 5; ++k) {
+      const Mesh m = k == 0 ? c.mesh : test::posed(c.mesh, {test::random_rotation(rng), Eigen::Vector3d::Zero()});
+      InscribedSphere s;
+      CAPTURE(m.F.rows(), k, c.radius);
+      REQUIRE_NOTHROW(s = inscribed(m, InscribedMethod::ChebyshevLp));
+      REQUIRE_THAT(s.sphere.radius, WithinRel(c.radius, 1e-12));
+      REQUIRE(s.upper_bound == s.sphere.radius);
+    }
 }

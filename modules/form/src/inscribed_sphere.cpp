@@ -133,6 +133,10 @@ std::vector<Plane> hull_planes(const Mesh& hull, const Eigen::Vector3d& g, doubl
   std::vector<Plane> planes;
   planes.reserve(sum.size());
   for (size_t i = 0; i < sum.size(); ++i) {
+    // A group of triangles whose corners are collinear in double (slivers of a rotated, finely
+    // tessellated flat face) has a zero normal, which Eigen's normalized() returns unchanged: the plane
+    // 0·x ≤ 0 would then force r ≤ 0. Such a group carries no direction; its neighbours bound the hull.
+    if (!(sum[i].squaredNorm() > 0)) continue;
     const Eigen::Vector3d n = sum[i].normalized();
     if (!n.allFinite()) continue;
     int v = start[i];
@@ -158,28 +162,86 @@ Sphere chebyshev_centre(const ConvexHull& hull) {
   const Eigen::Vector3d g = hull.mesh.V.colwise().mean().transpose();
   const double size = (hull.mesh.V.rowwise() - g.transpose()).rowwise().norm().maxCoeff();
   const std::vector<Plane> planes = hull_planes(hull.mesh, g, size);
-  // max r  s.t.  n_i·x + r ≤ d_i, r ≥ 0; x free. Centred at g so the data are O(size).
-  CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
-  for (size_t i = 0; i < planes.size(); ++i) {
-    const int row = static_cast<int>(i);
-    for (int k = 0; k < 3; ++k) lp.set_a(k, row, planes[i].n[k]);
-    lp.set_a(3, row, 1.0);
-    lp.set_b(row, planes[i].d);
-  }
-  lp.set_l(3, true, 0);
-  lp.set_c(3, -1);
+  // max r  s.t.  n_i·x + r ≤ d_i, r ≥ 0; x free. Centred at g so the data are O(size). Solved by
+  // constraint generation (Dantzig, Fulkerson & Johnson 1954; the cutting-plane form of the simplex
+  // method): the exact LP over a subset of the planes — at first the plane farthest along each of 26
+  // directions — then every plane the optimum violates is added, until none is. The violation test is
+  // exact (double with an error bound, rational arithmetic inside it), so the optimum is the full LP's:
+  // the same radius, and the same centre wherever the optimum is unique.
+  const size_t np = planes.size();
+  std::vector<char> in(np, 0);
+  std::vector<size_t> active;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const Eigen::Vector3d u(i, j, k);
+        size_t best = 0;
+        for (size_t p = 1; p < np; ++p)
+          if (planes[p].n.dot(u) > planes[best].n.dot(u)) best = p;
+        if (!in[best]) {
+          in[best] = 1;
+          active.push_back(best);
+        }
+      }
+  using Q = CGAL::Quotient<CGAL::Gmpzf>;
   CGAL::Quadratic_program_solution<CGAL::Gmpzf> s;
-  try {
-    s = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
-  } catch (const CGAL::Failure_exception& e) {
-    throw SolverError(std::string(what) + ": CGAL failed: " + e.what());
-  }
-  if (!s.is_optimal())
-    throw SolverError(std::string(what) + ": the LP over " + std::to_string(planes.size()) +
-                      " facet planes has no optimum (" + (s.is_infeasible() ? "infeasible" : "unbounded") + ")");
   std::array<double, 4> x{};
-  auto it = s.variable_values_begin();
-  for (int k = 0; k < 4; ++k, ++it) x[static_cast<size_t>(k)] = CGAL::to_double(*it);
+  for (;;) {
+    std::sort(active.begin(), active.end());
+    CGAL::Quadratic_program<double> lp(CGAL::SMALLER, false, 0, false, 0);
+    for (size_t row = 0; row < active.size(); ++row) {
+      const Plane& p = planes[active[row]];
+      for (int k = 0; k < 3; ++k) lp.set_a(k, static_cast<int>(row), p.n[k]);
+      lp.set_a(3, static_cast<int>(row), 1.0);
+      lp.set_b(static_cast<int>(row), p.d);
+    }
+    lp.set_l(3, true, 0);
+    lp.set_c(3, -1);
+    try {
+      s = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+    } catch (const CGAL::Failure_exception& e) {
+      throw SolverError(std::string(what) + ": CGAL failed: " + e.what());
+    }
+    if (!s.is_optimal()) {
+      if (active.size() < np) { // a subset can leave the ball unbounded: take every plane
+        active.clear();
+        for (size_t p = 0; p < np; ++p) active.push_back(p);
+        std::fill(in.begin(), in.end(), 1);
+        continue;
+      }
+      throw SolverError(std::string(what) + ": the LP over " + std::to_string(np) + " facet planes has no optimum (" +
+                        (s.is_infeasible() ? "infeasible" : "unbounded") + ")");
+    }
+    std::array<Q, 4> xq;
+    auto it = s.variable_values_begin();
+    for (int k = 0; k < 4; ++k, ++it) {
+      xq[static_cast<size_t>(k)] = *it;
+      x[static_cast<size_t>(k)] = CGAL::to_double(*it);
+    }
+    std::vector<std::pair<double, size_t>> violated;
+    const double bound = 1e-12 * (size + std::abs(x[3]) + Eigen::Vector3d(x[0], x[1], x[2]).norm());
+    for (size_t p = 0; p < np; ++p) {
+      if (in[p]) continue;
+      const Plane& q = planes[p];
+      const double v = q.n.x() * x[0] + q.n.y() * x[1] + q.n.z() * x[2] + x[3] - q.d;
+      if (v < -bound) continue;
+      if (v <= bound) {
+        const Q e = Q(q.n.x()) * xq[0] + Q(q.n.y()) * xq[1] + Q(q.n.z()) * xq[2] + xq[3] - Q(q.d);
+        if (!(e > Q(0))) continue;
+      }
+      violated.emplace_back(v, p);
+    }
+    if (violated.empty()) break;
+    std::sort(violated.begin(), violated.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    const size_t add = std::min(violated.size(), std::max<size_t>(32, active.size()));
+    for (size_t k = 0; k < add; ++k) {
+      in[violated[k].second] = 1;
+      active.push_back(violated[k].second);
+    }
+  }
   if (!(x[3] > 0)) throw SolverError(std::string(what) + ": the hull has no interior");
   Sphere sphere;
   sphere.center = g + Eigen::Vector3d(x[0], x[1], x[2]);
