@@ -729,6 +729,32 @@ def image_surfaces():
     fig.tight_layout(); save(fig, "image_surfaces")
 
 
+def inscribed_sphere_speed():
+    r = rows("inscribed_sphere_speed.csv")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    for method, colour, label in (("distance_field", "C0", "distance field (before)"),
+                                  ("delaunay_bound", "C2", "Delaunay bound")):
+        sel = [x for x in r if x["method"] == method and x["rotation"] == "0"]
+        a.loglog([int(x["faces"]) for x in sel], [float(x["seconds"]) for x in sel], "o", ms=3, color=colour,
+                 label=label)
+    a.set_xlabel("faces"); a.set_ylabel("CPU seconds per grain"); a.legend(); a.set_title("time")
+    key = lambda x: (x["source"], x["name"], x["rotation"])
+    df = {key(x): float(x["radius"]) for x in r if x["method"] == "distance_field"}
+    gains, gaps = [], []
+    for x in r:
+        if x["method"] != "delaunay_bound" or key(x) not in df:
+            continue
+        rad = float(x["radius"])
+        gains.append((rad - df[key(x)]) / rad)
+        gaps.append((float(x["upper_bound"]) - rad) / rad)
+    order = range(len(gaps))
+    b.semilogy(order, [max(g, 1e-16) for g in gaps], ".", color="C3", label="certified gap (upper − radius)/radius")
+    b.semilogy(order, [max(abs(g), 1e-16) for g in gains], ".", color="C1",
+               label="|radius − distance field's| / radius")
+    b.set_xlabel("grain × pose"); b.set_title("accuracy"); b.legend(fontsize=8)
+    fig.tight_layout(); save(fig, "inscribed_sphere_speed")
+
+
 CHARTS = (
     ("mass_properties_accuracy.csv", mass_properties),
     ("convex_hull_cost.csv", convex_hull),
@@ -753,6 +779,7 @@ CHARTS = (
     ("fidelity_selection.csv", fidelity_selection),
     ("far_from_origin.csv", far_from_origin),
     ("extreme_shapes.csv", extreme_shapes),
+    ("inscribed_sphere_speed.csv", inscribed_sphere_speed),
 )
 
 if __name__ == "__main__":

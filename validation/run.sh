@@ -32,4 +32,8 @@ fi
 [ -x "$build/validation/fidelity_sweep" ] && "$build/validation/fidelity_sweep" "$here/results" "$here/../../shared/data"
 [ -x "$build/validation/far_from_origin" ] && "$build/validation/far_from_origin" > "$here/results/far_from_origin.csv"
 [ -x "$build/validation/extreme_shapes" ] && "$build/validation/extreme_shapes" > "$here/results/extreme_shapes.csv"
+[ -x "$build/validation/inscribed_sphere_speed" ] && "$build/validation/inscribed_sphere_speed" "$here/results/inscribed_sphere_speed.csv" \
+  "$here/../examples/images/synthetic_sample.mhd" --limit 80 --rotations 1 \
+  "$here"/../../shared/data/synthetic_grains/rock_0*.ply "$here"/../../shared/data/synthetic_grains/sh_grain_00*.ply \
+  "$here"/../../shared/data/synthetic_grains/sh_grain_01*.ply
 /usr/bin/python3 "$here/plot.py"
