@@ -2,6 +2,7 @@
 # Wentworth roundness, Kong & Fonseca and Harkness & Zervos angularity, curvature PLY output.
 # CGAL only in src/mesh_intersection.cpp (corefinement for the ellipsoid-overlap angularity).
 find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED) # faces of the signed-cone overlap and vertices of the jet fit in parallel
 
 grainshape_add_module(NAME roundness
   SOURCES
@@ -10,5 +11,6 @@ grainshape_add_module(NAME roundness
     src/roundness.cpp
     src/angularity.cpp
     src/mesh_intersection.cpp
+    src/star_intersection.cpp
     src/internal/mesh_adjacency.cpp
-  PRIVATE_LIBS CGAL::CGAL)
+  PRIVATE_LIBS CGAL::CGAL TBB::tbb)

@@ -4,7 +4,6 @@
 #include "internal/mesh_adjacency.h"
 
 #include <grainshape/core/exceptions.h>
-#include <grainshape/core/mass_properties.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -22,16 +21,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-void check_solid(const Mesh& m, const char* which) {
-  const std::string where = std::string("intersection_volume (mesh ") + which + ")";
-  internal::validate_mesh(m, where);
-  const internal::MeshAdjacency adj = internal::build_adjacency(m);
-  if (adj.boundary_edges > 0 || adj.non_manifold_edges > 0)
-    throw TopologyError(where + ": not a closed manifold (" + std::to_string(adj.boundary_edges) + " boundary, " +
-                        std::to_string(adj.non_manifold_edges) + " non-manifold edges)");
-  if (!(signed_volume(m) > 0)) throw TopologyError(where + ": not outward (enclosed volume ≤ 0)");
-}
 
 // `shift` is subtracted from every vertex: see intersection_volume.
 SurfaceMesh to_surface_mesh(const Mesh& m, const Eigen::RowVector3d& shift, const char* which) {
@@ -88,8 +77,8 @@ double canonical_volume(const SurfaceMesh& m) {
 } // namespace
 
 double intersection_volume(const Mesh& a, const Mesh& b) {
-  check_solid(a, "a");
-  check_solid(b, "b");
+  internal::require_solid(a, "intersection_volume (mesh a)");
+  internal::require_solid(b, "intersection_volume (mesh b)");
   // Corefine and integrate about the centre of the two meshes' bounding box, not the origin: the
   // constructed intersection points are rounded to the spacing of doubles at their coordinates, and
   // PMP::volume sums tetrahedra with the origin, which cancels catastrophically far from it (a particle

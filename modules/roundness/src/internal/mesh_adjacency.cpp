@@ -1,6 +1,7 @@
 #include "internal/mesh_adjacency.h"
 
 #include <grainshape/core/exceptions.h>
+#include <grainshape/core/mass_properties.h>
 
 #include <Eigen/Geometry>
 
@@ -54,6 +55,15 @@ MeshAdjacency build_adjacency(const Mesh& mesh) {
     if (count > 2) ++adj.non_manifold_edges;
   }
   return adj;
+}
+
+void require_solid(const Mesh& m, const std::string& where) {
+  validate_mesh(m, where);
+  const MeshAdjacency adj = build_adjacency(m);
+  if (adj.boundary_edges > 0 || adj.non_manifold_edges > 0)
+    throw TopologyError(where + ": not a closed manifold (" + std::to_string(adj.boundary_edges) + " boundary, " +
+                        std::to_string(adj.non_manifold_edges) + " non-manifold edges)");
+  if (!(signed_volume(m) > 0)) throw TopologyError(where + ": not outward (enclosed volume ≤ 0)");
 }
 
 Vertices area_weighted_normals(const Mesh& mesh) {

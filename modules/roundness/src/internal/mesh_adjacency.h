@@ -21,6 +21,10 @@ struct MeshAdjacency {
 
 MeshAdjacency build_adjacency(const Mesh& mesh);
 
+/// validate_mesh, then TopologyError (message starting with `where`) unless the mesh is a closed
+/// manifold enclosing a positive volume (outward).
+void require_solid(const Mesh& mesh, const std::string& where);
+
 /// Unit vertex normals: the sum of the incident faces' (unnormalised) cross products, normalised.
 Vertices area_weighted_normals(const Mesh& mesh);
 

@@ -14,12 +14,14 @@
 ///   departing from it; the ratio itself is returned too.
 /// - \cite Loriot2019 S. Loriot, M. Rouxel-Labbé, J. Tournois, I.O. Yaz (2019), "Polygon Mesh Processing",
 ///   CGAL User and Reference Manual (corefinement and Boolean operations).
+/// - \cite LienKajiya1984 signed tetrahedra (star_intersection.h: the default overlap method).
 
 #include <grainshape/core/mesh.h>
 #include <grainshape/form/ellipsoid_fit.h>
 #include <grainshape/roundness/curvature.h>
 
 #include <optional>
+#include <string>
 
 namespace grainshape {
 
@@ -38,6 +40,23 @@ double kong_fonseca_angularity(const Mesh& mesh, const Curvature& curvature, dou
 ///        non-manifold or not outward; SolverError when corefinement fails (self-intersections).
 double intersection_volume(const Mesh& a, const Mesh& b);
 
+/// How V(P ∩ E) is computed. Both give the volume of the intersection of the two polyhedra (the particle
+/// and the meshed ellipsoid); they agree to rounding (docs/roundness.md).
+enum class OverlapMethod {
+  /// Signed cones (star_intersection_volume): each face's tetrahedron with the ellipsoid's centre clipped
+  /// to the meshed ellipsoid, which is star-shaped about its centre. Linear time, parallel, no
+  /// constructed surface; 8–140× faster than corefinement (validation/roundness_speed). Falls back to
+  /// Corefinement when the meshed ellipsoid fails the star-shapedness check (is_star_shaped_about).
+  Cones,
+  /// CGAL corefinement of the two meshes, then the volume of the intersection (intersection_volume).
+  Corefinement,
+};
+
+/// "cones", "corefinement".
+std::string to_string(OverlapMethod m);
+/// \throw InvalidInputError for an unknown name (the message lists the valid ones).
+OverlapMethod overlap_method_from_string(const std::string& name);
+
 struct HarknessZervosOptions {
   /// Which fitted ellipsoid (fit_ellipsoid); `ellipsoid.method` defaults to the inertia-equivalent one
   /// (Potticary, Zervos & Harkness 2015).
@@ -51,6 +70,8 @@ struct HarknessZervosOptions {
   /// An ellipsoid already fitted to this mesh with `ellipsoid` (characterise's, say): used instead of
   /// fitting it again. \pre equal to fit_ellipsoid(mesh, ellipsoid) when set.
   std::optional<Ellipsoid> fitted;
+  /// How V(P ∩ E) is computed.
+  OverlapMethod method = OverlapMethod::Cones;
 };
 
 struct HarknessZervosAngularity {
@@ -59,10 +80,14 @@ struct HarknessZervosAngularity {
   double overlap_volume = 0;   ///< V(P ∩ E) (length³)
   double ellipsoid_volume = 0; ///< volume of the meshed ellipsoid (length³)
   Ellipsoid ellipsoid;         ///< the fitted ellipsoid
+  /// The method that computed overlap_volume: the one asked for, or Corefinement when Cones fell back.
+  OverlapMethod method = OverlapMethod::Cones;
 };
 
 /// Harkness & Zervos angularity of a closed, outward particle mesh.
-/// \throw as fit_ellipsoid and intersection_volume; InvalidInputError on bad options.
+/// \throw as fit_ellipsoid and intersection_volume (the particle's checks and their messages are those
+///        of intersection_volume's mesh a, for both methods; only corefinement refuses self-intersections
+///        near the ellipsoid's surface, SolverError); InvalidInputError on bad options.
 HarknessZervosAngularity harkness_zervos_angularity(const Mesh& mesh, const HarknessZervosOptions& options = {});
 
 } // namespace grainshape
