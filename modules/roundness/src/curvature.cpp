@@ -6,8 +6,15 @@
 
 #include <Eigen/Dense>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 #include <vector>
@@ -123,9 +130,17 @@ private:
         const Vec3 d = (row(mesh_.V, nbhd[r]) - p) / scale;
         const double u = d.dot(t1), v = d.dot(t2);
         b(static_cast<Eigen::Index>(r)) = d.dot(n);
+        // Monomials u^a v^(deg−a) from running products: degree ≤ 4, so at most three roundings each,
+        // like std::pow's one, at a small fraction of its cost.
+        std::array<double, 5> pu{1, u, u * u, 0, 0}, pv{1, v, v * v, 0, 0};
+        pu[3] = pu[2] * u;
+        pu[4] = pu[2] * pu[2];
+        pv[3] = pv[2] * v;
+        pv[4] = pv[2] * pv[2];
         int c = 0;
         for (int deg = 0; deg <= degree; ++deg)
-          for (int a = deg; a >= 0; --a) A(static_cast<Eigen::Index>(r), c++) = std::pow(u, a) * std::pow(v, deg - a);
+          for (int a = deg; a >= 0; --a)
+            A(static_cast<Eigen::Index>(r), c++) = pu[static_cast<std::size_t>(a)] * pv[static_cast<std::size_t>(deg - a)];
       }
       const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
       if (qr.rank() < nc)
@@ -294,22 +309,44 @@ Curvature compute_curvature(const Mesh& mesh, const CurvatureOptions& o) {
   if (o.estimator == CurvatureEstimator::Meyer) {
     meyer(mesh, adj, normals, c);
   } else {
-    JetFitter fitter(mesh, adj, o);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (adj.neighbours[static_cast<std::size_t>(i)].empty())
+        throw InvalidInputError("compute_curvature: vertex " + std::to_string(i) + " is in no face");
     const std::size_t needed = static_cast<std::size_t>(std::ceil(1.5 * jet_coefficients(o.jet_degree)));
-    std::vector<int> nbhd;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (adj.neighbours[i].empty()) throw InvalidInputError("compute_curvature: vertex " + std::to_string(i) +
-                                                             " is in no face");
-      fitter.neighbourhood(static_cast<int>(i), needed, nbhd);
-      const LocalShape s = fitter.fit(static_cast<int>(i), normals.row(i).transpose(), nbhd);
-      c.k1(i) = s.k1;
-      c.k2(i) = s.k2;
-      c.H(i) = 0.5 * (s.k1 + s.k2);
-      c.K(i) = s.k1 * s.k2;
-      c.normal.row(i) = s.normal.transpose();
-      c.d1.row(i) = s.d1.transpose();
-      c.d2.row(i) = s.d2.transpose();
-    }
+    // Each vertex's fit depends on the mesh alone, so the vertices run in parallel with the same bits for
+    // any thread count. A failure is reported for the lowest failing vertex, as a serial loop would.
+    struct Worker {
+      JetFitter fitter;
+      std::vector<int> nbhd;
+    };
+    tbb::enumerable_thread_specific<Worker> workers([&] { return Worker{JetFitter(mesh, adj, o), {}}; });
+    std::mutex failure_mutex;
+    Eigen::Index failed_vertex = n;
+    std::exception_ptr failure;
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      Worker& w = workers.local();
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+        try {
+          w.fitter.neighbourhood(static_cast<int>(i), needed, w.nbhd);
+          const LocalShape s = w.fitter.fit(static_cast<int>(i), normals.row(i).transpose(), w.nbhd);
+          c.k1(i) = s.k1;
+          c.k2(i) = s.k2;
+          c.H(i) = 0.5 * (s.k1 + s.k2);
+          c.K(i) = s.k1 * s.k2;
+          c.normal.row(i) = s.normal.transpose();
+          c.d1.row(i) = s.d1.transpose();
+          c.d2.row(i) = s.d2.transpose();
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(failure_mutex);
+          if (i < failed_vertex) {
+            failed_vertex = i;
+            failure = std::current_exception();
+          }
+          return; // the rest of this range cannot fail at a lower vertex
+        }
+      }
+    });
+    if (failure) std::rethrow_exception(failure);
   }
 
   const Eigen::Index m = mesh.num_faces();

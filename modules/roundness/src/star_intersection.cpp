@@ -218,8 +218,23 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
     const double d = s.offset[gi];
     // Below g's plane the ray leaves S after it crosses f: the cone over the polygon on f's plane.
     // Beyond it the ray leaves S at g first: the cone over that part projected onto g's plane.
-    clip(cone, [&](const Vec3& x) { return d - n.dot(x); }, below);
-    clip(cone, [&](const Vec3& x) { return n.dot(x) - d; }, above);
+    // A polygon on g's plane (f and g coplanar) is counted once, below.
+    bool any_below = false, any_above = false;
+    for (int i = 0; i < cone.n; ++i) {
+      const double h = n.dot(cone.p[static_cast<std::size_t>(i)]) - d;
+      any_below = any_below || h < 0;
+      any_above = any_above || h > 0;
+    }
+    if (!any_above) {
+      below = cone;
+      above.n = 0;
+    } else if (!any_below) {
+      below.n = 0;
+      above = cone;
+    } else {
+      clip(cone, [&](const Vec3& x) { return d - n.dot(x); }, below);
+      clip(cone, [&](const Vec3& x) { return n.dot(x) - d; }, above);
+    }
     for (int i = 0; i < above.n; ++i) above.p[static_cast<std::size_t>(i)] *= d / n.dot(above.p[static_cast<std::size_t>(i)]);
     const double volume = cone_volume(below) + cone_volume(above);
     if (volume > 0) w.terms.emplace_back(g, volume);
