@@ -61,6 +61,13 @@ if(TARGET grainshape::imaging AND TARGET grainshape::form)
   target_link_libraries(image_noise_blur PRIVATE grainshape::imaging grainshape::form)
 endif()
 if(TARGET grainshape::imaging AND TARGET grainshape::roundness)
+  # Cost of the roundness stage per grain; the signed-cone Harkness–Zervos overlap against corefinement.
+  find_package(TBB REQUIRED)
+  get_filename_component(GRAINSHAPE_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+  add_executable(roundness_speed roundness_speed.cpp)
+  target_link_libraries(roundness_speed PRIVATE grainshape::imaging grainshape::roundness TBB::tbb)
+  target_compile_definitions(roundness_speed PRIVATE GRAINSHAPE_SHARED_DATA_DIR="${GRAINSHAPE_SHARED_DATA_DIR}"
+    GRAINSHAPE_SAMPLE_IMAGE="${PROJECT_SOURCE_DIR}/examples/images/synthetic_sample.mhd")
   # Label surfaces of voxelised ellipsoids against the analytic solid, per surface method and peer.
   add_executable(image_surfaces image_surfaces.cpp)
   target_link_libraries(image_surfaces PRIVATE grainshape::imaging grainshape::roundness)

@@ -43,10 +43,11 @@ double intersection_volume(const Mesh& a, const Mesh& b);
 /// How V(P ∩ E) is computed. Both give the volume of the intersection of the two polyhedra (the particle
 /// and the meshed ellipsoid); they agree to rounding (docs/roundness.md).
 enum class OverlapMethod {
-  /// Signed cones (star_intersection_volume): each face's tetrahedron with the ellipsoid's centre clipped
-  /// to the meshed ellipsoid, which is star-shaped about its centre. Linear time, parallel, no
-  /// constructed surface; 8–140× faster than corefinement (validation/roundness_speed). Falls back to
-  /// Corefinement when the meshed ellipsoid fails the star-shapedness check (is_star_shaped_about).
+  /// Signed cones (star_intersection.h): each face's tetrahedron with the ellipsoid's centre clipped to
+  /// the meshed ellipsoid, which is star-shaped about its centre. Linear time, parallel, no constructed
+  /// surface; 5–59× faster than corefinement on one thread (validation/roundness_speed). Falls back to
+  /// Corefinement when the ellipsoid's map is not invertible (a zero semi-axis). On a self-intersecting
+  /// particle it integrates the winding number, where corefinement may refuse.
   Cones,
   /// CGAL corefinement of the two meshes, then the volume of the intersection (intersection_volume).
   Corefinement,
