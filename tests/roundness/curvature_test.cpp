@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 using namespace grainshape;
 using Catch::Matchers::WithinAbs;
@@ -264,4 +266,20 @@ TEST_CASE("weighted percentiles and summaries", "[curvature]") {
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)
     area += 0.5 * (m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0))).cross(m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0))).norm();
   CHECK_THAT(A.sum(), WithinRel(area, 1e-12));
+}
+
+TEST_CASE("summaries: the percentiles are weighted_percentile's, from one sort per quantity", "[curvature]") {
+  // A rounded box: many tied curvatures (flat faces) and a spread over the edges and corners.
+  const Mesh m = test::projected_rounded_box(2.4, 2.2, 2, 0.3, 24);
+  const Curvature c = compute_curvature(m);
+  const CurvatureSummary s = summarise(c);
+  const std::vector<std::pair<const CurvatureStats*, const Eigen::VectorXd*>> quantities = {
+      {&s.H, &c.H}, {&s.K, &c.K}, {&s.k1, &c.k1}, {&s.k2, &c.k2}};
+  for (const auto& [stats, x] : quantities) {
+    CHECK(stats->p05 == weighted_percentile(*x, c.vertex_area, 0.05));
+    CHECK(stats->p50 == weighted_percentile(*x, c.vertex_area, 0.5));
+    CHECK(stats->p95 == weighted_percentile(*x, c.vertex_area, 0.95));
+    CHECK(stats->p05 <= stats->p50);
+    CHECK(stats->p50 <= stats->p95);
+  }
 }

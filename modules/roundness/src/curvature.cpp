@@ -387,14 +387,29 @@ CurvatureSummary summarise(const Curvature& c) {
     throw InvalidInputError("summarise: empty or inconsistent curvature vectors");
   const Eigen::VectorXd& w = c.vertex_area;
   const double W = w.sum();
+  const double total = w.sum();
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
   auto stats = [&](const Eigen::VectorXd& x) {
     CurvatureStats s;
     s.mean = w.dot(x) / W;
     s.min = x.minCoeff();
     s.max = x.maxCoeff();
-    s.p05 = weighted_percentile(x, w, 0.05);
-    s.p50 = weighted_percentile(x, w, 0.5);
-    s.p95 = weighted_percentile(x, w, 0.95);
+    // weighted_percentile at q = 0.05, 0.5, 0.95 from one sort: the same order and the same cumulative
+    // sums as three calls, so the same values.
+    std::iota(order.begin(), order.end(), Eigen::Index{0});
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return x(a) < x(b); });
+    const std::array<double, 3> q = {0.05, 0.5, 0.95};
+    std::array<double, 3> value = {x(order.back()), x(order.back()), x(order.back())};
+    std::size_t next = 0;
+    double cum = 0;
+    for (const Eigen::Index i : order) {
+      cum += w(i);
+      while (next < q.size() && cum >= q[next] * total) value[next++] = x(i);
+      if (next == q.size()) break;
+    }
+    s.p05 = value[0];
+    s.p50 = value[1];
+    s.p95 = value[2];
     return s;
   };
   CurvatureSummary s;

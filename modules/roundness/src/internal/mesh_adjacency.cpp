@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 
 #include "grainshape/support/validate_mesh.h"
 
@@ -35,24 +33,27 @@ void validate_mesh(const Mesh& mesh, const std::string& where) {
 MeshAdjacency build_adjacency(const Mesh& mesh) {
   MeshAdjacency adj;
   adj.neighbours.resize(static_cast<std::size_t>(mesh.num_vertices()));
-  std::unordered_map<std::uint64_t, int> edge_faces;
-  edge_faces.reserve(static_cast<std::size_t>(mesh.num_faces()) * 2);
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
       adj.neighbours[a].push_back(b);
       adj.neighbours[b].push_back(a);
-      const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
-      ++edge_faces[(lo << 32) | hi];
     }
-  for (auto& nb : adj.neighbours) {
+  // Each face with the edge {a, b} puts b once into a's list: after sorting, the length of b's run is the
+  // number of faces on the edge (counted at its smaller vertex).
+  for (std::size_t a = 0; a < adj.neighbours.size(); ++a) {
+    auto& nb = adj.neighbours[a];
     std::sort(nb.begin(), nb.end());
+    for (std::size_t i = 0; i < nb.size();) {
+      std::size_t j = i;
+      while (j < nb.size() && nb[j] == nb[i]) ++j;
+      if (static_cast<std::size_t>(nb[i]) > a) {
+        if (j - i == 1) ++adj.boundary_edges;
+        if (j - i > 2) ++adj.non_manifold_edges;
+      }
+      i = j;
+    }
     nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-  }
-  for (const auto& [key, count] : edge_faces) {
-    (void)key;
-    if (count == 1) ++adj.boundary_edges;
-    if (count > 2) ++adj.non_manifold_edges;
   }
   return adj;
 }
