@@ -49,7 +49,7 @@ def main():
     b.text(len(rows) - 0.5, 1.3e-11, "tested tolerance 1e-11", ha="right", fontsize=8)
     b.set_yscale("log")
     b.set_ylim(1e-18, 1e-9)
-    b.set_ylabel("|cones − corefinement| / V(E)\n(1e-18 = identical)", fontsize=8)
+    b.set_ylabel("|cones − corefinement| / V(E)\n(no bar: the same bits)", fontsize=8)
     b.set_xticks(list(x))
     b.set_xticklabels(names, fontsize=7, rotation=30, ha="right")
     fig.tight_layout()

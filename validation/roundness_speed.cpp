@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   grains.push_back({"ellipsoid 3x2x1", "synthetic", transformed(ellipsoid(3, 2, 1, 5), R, Eigen::Vector3d(1, 2, 3))});
   grains.push_back({"sphere", "synthetic", icosphere(1, 5)});
   grains.push_back({"cube", "synthetic", transformed(box(2, 2, 2, 32), R, Eigen::Vector3d::Zero())});
-  grains.push_back({"torus 3,1", "synthetic", torus(3, 1, 120, 40)});
+  grains.push_back({"torus 3x1", "synthetic", torus(3, 1, 120, 40)});
   for (const char* f : {"synthetic_grains/sh_grain_000.ply", "synthetic_grains/rock_000.ply", "grains/stone_flake_1.ply"}) {
     const std::string path = shared + "/" + f;
     if (!std::filesystem::exists(path)) {

@@ -13,6 +13,8 @@ mkdir -p "$here/results"
 [ -x "$build/validation/roughness_agreement" ] && "$build/validation/roughness_agreement" "$here/results/roughness_agreement.csv" "$here/../../shared/data"
 [ -x "$build/validation/clump_accuracy" ] && (cd "$here/results" && "$build/validation/clump_accuracy" "$here/../../shared/data")
 [ -x "$build/validation/curvature_accuracy" ] && "$build/validation/curvature_accuracy" > "$here/results/curvature_accuracy.csv"
+[ -x "$build/validation/roundness_speed" ] && "$build/validation/roundness_speed" "$here/results/roundness_speed.csv" "$here/../../shared/data" \
+  && /usr/bin/python3 "$here/plot_roundness_speed.py"
 if [ -x "$build/validation/image_surfaces" ]; then
   # Peers (skimage, VTK) mesh the same images; their meshes are measured by the same functions as ours.
   images=$(mktemp -d)

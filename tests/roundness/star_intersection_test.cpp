@@ -23,7 +23,7 @@ namespace {
 
 /// The signed-cone volume against corefinement (tests/roundness/angularity_test.cpp checks that one on
 /// boxes): both are the volume of the intersection of the same two polyhedra, so they differ by rounding.
-constexpr double kAgreement = 1e-11; // relative to the star's volume; 6e-16 seen (validation/roundness_speed)
+constexpr double kAgreement = 1e-11; // relative to the star's volume; 5.3e-16 seen (validation/roundness_speed)
 
 Mesh inside_out(Mesh m) {
   m.F.col(1).swap(m.F.col(2));

@@ -15,7 +15,7 @@
 /// planes through o), split where it crosses g's plane, the part beyond g projected onto it, and two cone
 /// volumes. Exact in exact arithmetic; in double precision every term is a few rounded operations on
 /// coordinates relative to o, so the volume agrees with a corefinement of the two meshes to rounding
-/// (validation/roundness_speed: ≤ 6e-16 of V(S) on the timing set; tests/roundness require 1e-11).
+/// (validation/roundness_speed: ≤ 5.3e-16 of V(S) on the timing set; tests/roundness require 1e-11).
 ///
 /// On a self-intersecting surface the sum is ∫ w(x) dx over S with w the winding number of ∂P — the
 /// quantity that the divergence-theorem volume and moments of the same surface report.
