@@ -1,6 +1,7 @@
 # grainshape::roundness — discrete curvature (Meyer et al. 2003 operators, jet fitting), Wadell and
 # Wentworth roundness, Kong & Fonseca and Harkness & Zervos angularity, curvature PLY output.
-# CGAL only in src/mesh_intersection.cpp (corefinement for the ellipsoid-overlap angularity).
+# CGAL only in src/mesh_intersection.cpp (corefinement, the optional method of the ellipsoid-overlap angularity;
+# the default is src/star_intersection.cpp's signed cones).
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED) # faces of the signed-cone overlap and vertices of the jet fit in parallel
 

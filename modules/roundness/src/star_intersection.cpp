@@ -17,8 +17,8 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <string>
 #include <numbers>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -30,9 +30,11 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-/// A convex polygon of at most 3 + 4 vertices (a triangle clipped by four planes).
+/// A convex polygon: a triangle clipped by four planes has at most 7 vertices; rounding can make a
+/// near-degenerate polygon cross a plane more than twice, which adds at most n/2 + 1 vertices per clip,
+/// so 3 → 4 → 6 → 9 → 13 vertices at worst.
 struct Polygon {
-  std::array<Vec3, 8> p;
+  std::array<Vec3, 16> p;
   int n = 0;
 };
 
@@ -41,7 +43,7 @@ struct Polygon {
 template <class Value> void clip(const Polygon& in, Value value, Polygon& out) {
   out.n = 0;
   if (in.n == 0) return;
-  std::array<double, 8> v;
+  std::array<double, 16> v;
   for (int i = 0; i < in.n; ++i) v[static_cast<std::size_t>(i)] = value(in.p[static_cast<std::size_t>(i)]);
   for (int i = 0; i < in.n; ++i) {
     const int j = i + 1 == in.n ? 0 : i + 1;
