@@ -85,13 +85,16 @@ int main(int argc, char** argv) {
   const int threads = tbb::info::default_concurrency();
 
   std::vector<Grain> grains;
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   grains.push_back({"ellipsoid 3x2x1", "synthetic", transformed(ellipsoid(3, 2, 1, 5), R, Eigen::Vector3d(1, 2, 3))});
   grains.push_back({"sphere", "synthetic", icosphere(1, 5)});
   grains.push_back({"cube", "synthetic", transformed(box(2, 2, 2, 32), R, Eigen::Vector3d::Zero())});
   grains.push_back({"torus 3x1", "synthetic", torus(3, 1, 120, 40)});
-  for (const char* f : {"synthetic_grains/sh_grain_000.ply", "synthetic_grains/rock_000.ply", "grains/stone_flake_1.ply"}) {
+  for (const char* f :
+       {"synthetic_grains/sh_grain_000.ply", "synthetic_grains/rock_000.ply", "grains/stone_flake_1.ply"}) {
     const std::string path = shared + "/" + f;
     if (!std::filesystem::exists(path)) {
       std::fprintf(stderr, "skipping %s (absent)\n", path.c_str());
@@ -107,7 +110,8 @@ int main(int argc, char** argv) {
   }
 
   std::ofstream out(argv[1]);
-  out << "grain,kind,faces,vertices,threads,jet_cpu_1t,jet_wall_1t,jet_wall_nt,jet_same_bits,meyer_cpu,roundness_kf_cpu,"
+  out << "grain,kind,faces,vertices,threads,jet_cpu_1t,jet_wall_1t,jet_wall_nt,jet_same_bits,meyer_cpu,roundness_kf_"
+         "cpu,"
          "hz_corefine_cpu,hz_cones_cpu_1t,hz_cones_wall_1t,hz_cones_wall_nt,cones_same_bits,corefine_over_cones_1t,"
          "corefine_over_cones_nt,overlap_corefine,overlap_cones,overlap_diff_over_ve,corefine_error,"
          "stage_corefine_cpu_1t,stage_cones_wall_nt\n";
@@ -162,15 +166,15 @@ int main(int argc, char** argv) {
     const double diff = ok ? (conesn.overlap_volume - exact.overlap_volume) / exact.ellipsoid_volume : std::nan("");
     std::replace(corefine_error.begin(), corefine_error.end(), ',', ';');
     char line[2048];
-    std::snprintf(line, sizeof line,
-                  "%s,%s,%ld,%ld,%d,%.5f,%.5f,%.5f,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.2f,%.2f,%.17g,%.17g,%.3g,%s,%.5f,%.5f\n",
-                  g.name.c_str(), g.kind.c_str(), static_cast<long>(g.mesh.num_faces()),
-                  static_cast<long>(g.mesh.num_vertices()), threads, jet_1t.cpu, jet_1t.wall, jet_nt.wall, same_bits(jet1, jetn) ? 1 : 0,
-                  meyer_t.cpu, round_t.cpu, core_t.cpu, cones_1t.cpu, cones_1t.wall, cones_nt.wall,
-                  cones1.overlap_volume == conesn.overlap_volume ? 1 : 0, core_t.cpu / cones_1t.cpu,
-                  core_t.cpu / cones_nt.wall, ok ? exact.overlap_volume : std::nan(""), conesn.overlap_volume, diff,
-                  corefine_error.c_str(), jet_1t.cpu + round_t.cpu + core_t.cpu,
-                  jet_nt.wall + round_t.cpu + cones_nt.wall);
+    std::snprintf(
+        line, sizeof line,
+        "%s,%s,%ld,%ld,%d,%.5f,%.5f,%.5f,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%d,%.2f,%.2f,%.17g,%.17g,%.3g,%s,%.5f,%.5f\n",
+        g.name.c_str(), g.kind.c_str(), static_cast<long>(g.mesh.num_faces()), static_cast<long>(g.mesh.num_vertices()),
+        threads, jet_1t.cpu, jet_1t.wall, jet_nt.wall, same_bits(jet1, jetn) ? 1 : 0, meyer_t.cpu, round_t.cpu,
+        core_t.cpu, cones_1t.cpu, cones_1t.wall, cones_nt.wall, cones1.overlap_volume == conesn.overlap_volume ? 1 : 0,
+        core_t.cpu / cones_1t.cpu, core_t.cpu / cones_nt.wall, ok ? exact.overlap_volume : std::nan(""),
+        conesn.overlap_volume, diff, corefine_error.c_str(), jet_1t.cpu + round_t.cpu + core_t.cpu,
+        jet_nt.wall + round_t.cpu + cones_nt.wall);
     out << line;
     out.flush();
     std::fputs(line, stderr);

@@ -82,10 +82,10 @@ TEST_CASE("star intersection volume equals corefinement's on curved, non-convex 
   }
 }
 
-TEST_CASE("star intersection volume: the same bits for any thread count and face order within rounding",
-          "[angularity][star]") {
+TEST_CASE("star intersection volume: the same bits on one and four threads", "[angularity][star]") {
   const Mesh star = ellipsoid(1.2, 0.8, 0.6, 5);
-  const Mesh particle = transformed(ellipsoid(1.1, 0.9, 0.55, 5), test::rotation(0.2, 0.1, 0.3), Eigen::Vector3d::Zero());
+  const Mesh particle =
+      transformed(ellipsoid(1.1, 0.9, 0.55, 5), test::rotation(0.2, 0.1, 0.3), Eigen::Vector3d::Zero());
   double serial = 0, parallel = 0;
   {
     const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
@@ -103,7 +103,7 @@ TEST_CASE("star-shapedness: the check and the errors", "[angularity][star]") {
   const Mesh sphere = icosphere(1, 3);
   CHECK(is_star_shaped_about(sphere, Eigen::Vector3d::Zero()));
   CHECK(is_star_shaped_about(sphere, Eigen::Vector3d(0.5, 0.3, 0)));
-  CHECK_FALSE(is_star_shaped_about(sphere, Eigen::Vector3d(1.5, 0, 0)));       // centre outside
+  CHECK_FALSE(is_star_shaped_about(sphere, Eigen::Vector3d(1.5, 0, 0)));          // centre outside
   CHECK_FALSE(is_star_shaped_about(inside_out(sphere), Eigen::Vector3d::Zero())); // clockwise faces
   CHECK_FALSE(is_star_shaped_about(torus(2, 0.5, 24, 12), Eigen::Vector3d::Zero()));
   CHECK_FALSE(is_star_shaped_about(torus(2, 0.5, 24, 12), Eigen::Vector3d(2, 0, 0))); // inside the tube
@@ -119,8 +119,7 @@ TEST_CASE("star-shapedness: the check and the errors", "[angularity][star]") {
   CHECK_THROWS_AS(is_star_shaped_about(Mesh{}, Eigen::Vector3d::Zero()), InvalidInputError);
   CHECK_THROWS_AS(is_star_shaped_about(sphere, Eigen::Vector3d(NAN, 0, 0)), InvalidInputError);
 
-  CHECK_THROWS_AS(star_intersection_volume(sphere, torus(2, 0.5, 24, 12), Eigen::Vector3d::Zero()),
-                  InvalidInputError);
+  CHECK_THROWS_AS(star_intersection_volume(sphere, torus(2, 0.5, 24, 12), Eigen::Vector3d::Zero()), InvalidInputError);
   CHECK_THROWS_AS(StarShapedSolid(sphere, Eigen::Vector3d(1.5, 0, 0)), InvalidInputError);
   CHECK_THROWS_AS(star_intersection_volume(open, sphere, Eigen::Vector3d::Zero()), TopologyError);
   CHECK_THROWS_AS(star_intersection_volume(inside_out(sphere), sphere, Eigen::Vector3d::Zero()), TopologyError);
@@ -135,7 +134,8 @@ TEST_CASE("Harkness-Zervos by signed cones equals corefinement and says which me
   };
   const std::vector<Case> cases = {
       {"sphere", icosphere(1, 4), EllipsoidMethod::Inertia},
-      {"rotated ellipsoid", transformed(ellipsoid(2, 1.5, 1, 4), test::rotation(0.4, 1.1, -0.3), Eigen::Vector3d(1, 2, 3)),
+      {"rotated ellipsoid",
+       transformed(ellipsoid(2, 1.5, 1, 4), test::rotation(0.4, 1.1, -0.3), Eigen::Vector3d(1, 2, 3)),
        EllipsoidMethod::Inertia},
       {"rounded box, lsq", rounded_box(2.4, 2.2, 2, 0.3, 6), EllipsoidMethod::Lsq},
       {"box, mvee (the particle inside the ellipsoid)", box(2, 1.5, 1, 3), EllipsoidMethod::Mvee},
@@ -209,7 +209,8 @@ TEST_CASE("jet curvature: the same bits for one and several threads, and the low
   // accuracy the ellipsoid test of curvature_test.cpp states at this resolution (5,120 faces).
   double worst = 0;
   for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
-    const Eigen::Vector3d p = test::rotation(0.3, 0.2, 0.1).transpose() * (m.V.row(i).transpose() - Eigen::Vector3d(1, 2, 3));
+    const Eigen::Vector3d p =
+        test::rotation(0.3, 0.2, 0.1).transpose() * (m.V.row(i).transpose() - Eigen::Vector3d(1, 2, 3));
     const test::ExactCurvature e = test::ellipsoid_curvature(2, 1.5, 1, p);
     worst = std::max(worst, std::abs(one.H(i) - e.H) / e.H);
   }

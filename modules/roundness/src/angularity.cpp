@@ -88,7 +88,8 @@ HarknessZervosAngularity harkness_zervos_angularity(const Mesh& mesh, const Hark
   std::optional<double> overlap;
   const double det = A.determinant();
   const Eigen::Matrix3d Ainv = A.inverse();
-  if (o.method == OverlapMethod::Cones && unit.solid && std::isfinite(det) && det != 0 && Ainv.allFinite()) {
+  if (o.method == OverlapMethod::Cones && unit.solid && std::isfinite(det) && det != 0 && Ainv.allFinite() &&
+      h.ellipsoid.center.allFinite()) {
     // The checks and messages of intersection_volume's first mesh, so that both methods refuse alike.
     internal::require_solid(mesh, "intersection_volume (mesh a)");
     // E = A·S + c for the unit icosphere S, so V(P ∩ E) = |det A| · V(A⁻¹(P − c) ∩ S); when det A < 0

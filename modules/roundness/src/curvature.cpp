@@ -140,7 +140,8 @@ private:
         int c = 0;
         for (int deg = 0; deg <= degree; ++deg)
           for (int a = deg; a >= 0; --a)
-            A(static_cast<Eigen::Index>(r), c++) = pu[static_cast<std::size_t>(a)] * pv[static_cast<std::size_t>(deg - a)];
+            A(static_cast<Eigen::Index>(r), c++) =
+                pu[static_cast<std::size_t>(a)] * pv[static_cast<std::size_t>(deg - a)];
       }
       const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
       if (qr.rank() < nc)

@@ -38,28 +38,27 @@ struct Polygon {
   int n = 0;
 };
 
-/// Sutherland–Hodgman: the part of `in` where value(x) ≥ 0, value affine. Interpolating along the
-/// polygon's own edges keeps the points on the polygon's plane.
-template <class Value> void clip(const Polygon& in, Value value, Polygon& out) {
+/// Sutherland–Hodgman: the part of `in` where m·x + k ≥ 0. Interpolating along the polygon's own edges
+/// keeps the points on the polygon's plane.
+void clip(const Polygon& in, const Vec3& m, double k, Polygon& out) {
   out.n = 0;
   if (in.n == 0) return;
   std::array<double, 16> v;
-  for (int i = 0; i < in.n; ++i) v[static_cast<std::size_t>(i)] = value(in.p[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < in.n; ++i) v[i] = m.dot(in.p[i]) + k;
   for (int i = 0; i < in.n; ++i) {
     const int j = i + 1 == in.n ? 0 : i + 1;
-    const double vi = v[static_cast<std::size_t>(i)], vj = v[static_cast<std::size_t>(j)];
-    const Vec3& a = in.p[static_cast<std::size_t>(i)];
-    const Vec3& b = in.p[static_cast<std::size_t>(j)];
-    if (vi >= 0) out.p[static_cast<std::size_t>(out.n++)] = a;
-    if ((vi >= 0) != (vj >= 0)) out.p[static_cast<std::size_t>(out.n++)] = a + (vi / (vi - vj)) * (b - a);
+    const double vi = v[i], vj = v[j];
+    const Vec3& a = in.p[i];
+    const Vec3& b = in.p[j];
+    if (vi >= 0) out.p[out.n++] = a;
+    if ((vi >= 0) != (vj >= 0)) out.p[out.n++] = a + (vi / (vi - vj)) * (b - a);
   }
 }
 
 /// |volume| of the cone from the origin over a planar convex polygon.
 double cone_volume(const Polygon& q) {
   double s = 0;
-  for (int i = 1; i + 1 < q.n; ++i)
-    s += q.p[0].dot(q.p[static_cast<std::size_t>(i)].cross(q.p[static_cast<std::size_t>(i + 1)]));
+  for (int i = 1; i + 1 < q.n; ++i) s += q.p[0].dot(q.p[i].cross(q.p[i + 1]));
   return std::abs(s) / 6;
 }
 
@@ -80,7 +79,7 @@ struct Star {
 bool build_star(const Mesh& m, const Eigen::Vector3d& centre, Star& s) {
   const Eigen::Index nv = m.num_vertices(), nf = m.num_faces();
   s.q.resize(static_cast<std::size_t>(nv));
-  for (Eigen::Index i = 0; i < nv; ++i) s.q[static_cast<std::size_t>(i)] = m.V.row(i).transpose() - centre;
+  for (Eigen::Index i = 0; i < nv; ++i) s.q[i] = m.V.row(i).transpose() - centre;
   s.faces.resize(static_cast<std::size_t>(nf));
   s.normal.resize(static_cast<std::size_t>(nf));
   s.offset.resize(static_cast<std::size_t>(nf));
@@ -91,8 +90,7 @@ bool build_star(const Mesh& m, const Eigen::Vector3d& centre, Star& s) {
     const auto fi = static_cast<std::size_t>(f);
     const std::array<int, 3> v = {m.F(f, 0), m.F(f, 1), m.F(f, 2)};
     s.faces[fi] = v;
-    const Vec3 &a = s.q[static_cast<std::size_t>(v[0])], &b = s.q[static_cast<std::size_t>(v[1])],
-               &c = s.q[static_cast<std::size_t>(v[2])];
+    const Vec3 &a = s.q[v[0]], &b = s.q[v[1]], &c = s.q[v[2]];
     const double det = a.dot(b.cross(c));
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
     if (!(det > 1e-12 * la * lb * lc)) return false;
@@ -101,30 +99,28 @@ bool build_star(const Mesh& m, const Eigen::Vector3d& centre, Star& s) {
     s.normal[fi] = (b - a).cross(c - a);
     s.offset[fi] = s.normal[fi].dot(a);
     if (!(s.offset[fi] > 0)) return false;
-    for (int k = 0; k < 3; ++k)
-      s.edge_normal[fi][static_cast<std::size_t>(k)] =
-          s.q[static_cast<std::size_t>(v[static_cast<std::size_t>(k)])].cross(s.q[static_cast<std::size_t>(v[static_cast<std::size_t>((k + 1) % 3)])]);
+    for (int k = 0; k < 3; ++k) s.edge_normal[fi][k] = s.q[v[k]].cross(s.q[v[(k + 1) % 3]]);
   }
   if (!(std::abs(solid_angle / (4 * std::numbers::pi) - 1) < 1e-9)) return false;
   s.vertex_faces_begin.assign(static_cast<std::size_t>(nv + 1), 0);
   for (const auto& f : s.faces)
-    for (const int v : f) ++s.vertex_faces_begin[static_cast<std::size_t>(v + 1)];
+    for (const int v : f) ++s.vertex_faces_begin[v + 1];
   for (std::size_t i = 0; i < static_cast<std::size_t>(nv); ++i) s.vertex_faces_begin[i + 1] += s.vertex_faces_begin[i];
   s.vertex_faces.resize(static_cast<std::size_t>(3 * nf));
   std::vector<int> fill(s.vertex_faces_begin.begin(), s.vertex_faces_begin.end() - 1);
   for (std::size_t f = 0; f < s.faces.size(); ++f)
-    for (const int v : s.faces[f]) s.vertex_faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<int>(f);
+    for (const int v : s.faces[f]) s.vertex_faces[static_cast<std::size_t>(fill[v]++)] = static_cast<int>(f);
   // Each directed edge i -> j must have exactly one twin j -> i (closed, manifold, consistently oriented).
   for (std::size_t f = 0; f < s.faces.size(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const int i = s.faces[f][static_cast<std::size_t>(k)], j = s.faces[f][static_cast<std::size_t>((k + 1) % 3)];
+      const int i = s.faces[f][k], j = s.faces[f][(k + 1) % 3];
       int twins = 0;
-      for (int t = s.vertex_faces_begin[static_cast<std::size_t>(j)]; t < s.vertex_faces_begin[static_cast<std::size_t>(j + 1)]; ++t) {
-        const int h = s.vertex_faces[static_cast<std::size_t>(t)];
-        const auto& g = s.faces[static_cast<std::size_t>(h)];
+      for (int t = s.vertex_faces_begin[j]; t < s.vertex_faces_begin[j + 1]; ++t) {
+        const int h = s.vertex_faces[t];
+        const auto& g = s.faces[h];
         for (int l = 0; l < 3; ++l)
-          if (g[static_cast<std::size_t>(l)] == j && g[static_cast<std::size_t>((l + 1) % 3)] == i) {
-            s.across[f][static_cast<std::size_t>(k)] = h;
+          if (g[l] == j && g[(l + 1) % 3] == i) {
+            s.across[f][k] = h;
             ++twins;
           }
       }
@@ -149,18 +145,18 @@ int locate(const Star& s, const Vec3& u, int hint) {
   int g = hint;
   const int limit = 64 + 4 * static_cast<int>(std::sqrt(static_cast<double>(s.faces.size())));
   for (int step = 0; step < limit; ++step) {
-    const auto& e = s.edge_normal[static_cast<std::size_t>(g)];
+    const auto& e = s.edge_normal[g];
     int worst = -1;
     double worst_value = 0;
     for (int k = 0; k < 3; ++k) {
-      const double value = e[static_cast<std::size_t>(k)].dot(u);
+      const double value = e[k].dot(u);
       if (value < worst_value) {
         worst_value = value;
         worst = k;
       }
     }
     if (worst < 0) return g;
-    g = s.across[static_cast<std::size_t>(g)][static_cast<std::size_t>(worst)];
+    g = s.across[g][worst];
   }
   int best = 0;
   double best_depth = -std::numeric_limits<double>::infinity();
@@ -186,7 +182,7 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
     w.generation = 1;
   }
   w.queue.assign(1, start);
-  w.stamp[static_cast<std::size_t>(start)] = w.generation;
+  w.stamp[start] = w.generation;
   w.terms.clear();
   Polygon tri, p1, p2, cone, below, above;
   tri.p[0] = a;
@@ -201,19 +197,18 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
     // inside every plane, no clipping.
     bool outside = false, inside = true;
     for (int k = 0; k < 3; ++k) {
-      const double va = e[static_cast<std::size_t>(k)].dot(a), vb = e[static_cast<std::size_t>(k)].dot(b),
-                   vc = e[static_cast<std::size_t>(k)].dot(c);
+      const double va = e[k].dot(a), vb = e[k].dot(b), vc = e[k].dot(c);
       outside = outside || (va < 0 && vb < 0 && vc < 0);
       inside = inside && va >= 0 && vb >= 0 && vc >= 0;
     }
     if (outside && g != start) continue;
     if (inside) {
-      for (int i = 0; i < 3; ++i) cone.p[static_cast<std::size_t>(i)] = tri.p[static_cast<std::size_t>(i)];
+      for (int i = 0; i < 3; ++i) cone.p[i] = tri.p[i];
       cone.n = 3;
     } else {
-      clip(tri, [&](const Vec3& x) { return e[0].dot(x); }, p1);
-      clip(p1, [&](const Vec3& x) { return e[1].dot(x); }, p2);
-      clip(p2, [&](const Vec3& x) { return e[2].dot(x); }, cone);
+      clip(tri, e[0], 0, p1);
+      clip(p1, e[1], 0, p2);
+      clip(p2, e[2], 0, cone);
     }
     if (cone.n < 3 && g != start) continue;
     const Vec3& n = s.normal[gi];
@@ -223,7 +218,7 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
     // A polygon on g's plane (f and g coplanar) is counted once, below.
     bool any_below = false, any_above = false;
     for (int i = 0; i < cone.n; ++i) {
-      const double h = n.dot(cone.p[static_cast<std::size_t>(i)]) - d;
+      const double h = n.dot(cone.p[i]) - d;
       any_below = any_below || h < 0;
       any_above = any_above || h > 0;
     }
@@ -234,18 +229,17 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
       below.n = 0;
       above = cone;
     } else {
-      clip(cone, [&](const Vec3& x) { return d - n.dot(x); }, below);
-      clip(cone, [&](const Vec3& x) { return n.dot(x) - d; }, above);
+      clip(cone, -n, d, below);
+      clip(cone, n, -d, above);
     }
-    for (int i = 0; i < above.n; ++i) above.p[static_cast<std::size_t>(i)] *= d / n.dot(above.p[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < above.n; ++i) above.p[i] *= d / n.dot(above.p[i]);
     const double volume = cone_volume(below) + cone_volume(above);
     if (volume > 0) w.terms.emplace_back(g, volume);
     for (const int v : s.faces[gi])
-      for (int j = s.vertex_faces_begin[static_cast<std::size_t>(v)]; j < s.vertex_faces_begin[static_cast<std::size_t>(v + 1)];
-           ++j) {
-        const int h = s.vertex_faces[static_cast<std::size_t>(j)];
-        if (w.stamp[static_cast<std::size_t>(h)] != w.generation) {
-          w.stamp[static_cast<std::size_t>(h)] = w.generation;
+      for (int j = s.vertex_faces_begin[v]; j < s.vertex_faces_begin[v + 1]; ++j) {
+        const int h = s.vertex_faces[j];
+        if (w.stamp[h] != w.generation) {
+          w.stamp[h] = w.generation;
           w.queue.push_back(h);
         }
       }
@@ -255,7 +249,6 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
   for (const auto& t : w.terms) sum += t.second;
   return sum;
 }
-
 
 /// Σ_f sign(f) V(conv(o, f) ∩ S) over the faces of `particle` (coordinates relative to the star's centre).
 double cone_sum(const Star& s, const Mesh& particle, const Eigen::Vector3d& centre) {
@@ -275,7 +268,7 @@ double cone_sum(const Star& s, const Mesh& particle, const Eigen::Vector3d& cent
       const double det = a.dot(b.cross(c));
       if (det == 0) continue;
       const double v = clipped_tetrahedron(s, a, b, c, w);
-      term[static_cast<std::size_t>(f)] = det > 0 ? v : -v;
+      term[f] = det > 0 ? v : -v;
     }
   });
   // Neumaier 1974 compensated sum in face order: independent of the thread count.
