@@ -23,7 +23,7 @@ namespace {
 
 /// The signed-cone volume against corefinement (tests/roundness/angularity_test.cpp checks that one on
 /// boxes): both are the volume of the intersection of the same two polyhedra, so they differ by rounding.
-constexpr double kAgreement = 1e-11; // relative to the star's volume; 5.3e-16 seen (validation/roundness_speed)
+constexpr double kAgreement = 1e-11; // relative to the star's volume; 6.4e-16 seen (validation/roundness_speed)
 
 Mesh inside_out(Mesh m) {
   m.F.col(1).swap(m.F.col(2));
@@ -79,6 +79,24 @@ TEST_CASE("star intersection volume equals corefinement's on curved, non-convex 
     CHECK_THAT(cones, WithinAbs(exact, kAgreement * vs));
     // The prepared solid gives the same bits as the one-shot function.
     CHECK(StarShapedSolid(star, centre).intersection_volume(c.particle) == cones);
+  }
+}
+
+TEST_CASE("star intersection volume of coincident surfaces: every face on a face of the star", "[angularity][star]") {
+  // Every face of the particle lies on a face of the star, so the side of g's plane that each vertex is
+  // on is rounding noise: splitting both ways once counted 52 faces of 20,480 up to 1.8 times
+  // (angularity −1.2e-3 for a particle equal to its meshed ellipsoid).
+  for (const int level : {3, 5}) {
+    INFO("level " << level);
+    const Mesh s = icosphere(1, level);
+    CHECK_THAT(star_intersection_volume(s, s, Eigen::Vector3d::Zero()), WithinRel(signed_volume(s), 1e-13));
+    HarknessZervosOptions o;
+    o.ellipsoid_subdivisions = level;
+    o.fitted = Ellipsoid{};
+    o.fitted->semi_axes = Eigen::Vector3d(1, 1, 1);
+    const HarknessZervosAngularity h = harkness_zervos_angularity(s, o);
+    CHECK(h.method == OverlapMethod::Cones);
+    CHECK_THAT(h.angularity, WithinAbs(0, 1e-13));
   }
 }
 

@@ -55,11 +55,12 @@ void clip(const Polygon& in, const Vec3& m, double k, Polygon& out) {
   }
 }
 
-/// |volume| of the cone from the origin over a planar convex polygon.
-double cone_volume(const Polygon& q) {
+/// Signed volume of the cone from the origin over a planar polygon (positive when it is counter-clockwise
+/// seen from the origin).
+double signed_cone_volume(const Polygon& q) {
   double s = 0;
   for (int i = 1; i + 1 < q.n; ++i) s += q.p[0].dot(q.p[i].cross(q.p[i + 1]));
-  return std::abs(s) / 6;
+  return s / 6;
 }
 
 /// The star-shaped mesh relative to its centre: per face the plane n·x = d (d > 0) and the three planes
@@ -184,7 +185,7 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
   w.queue.assign(1, start);
   w.stamp[start] = w.generation;
   w.terms.clear();
-  Polygon tri, p1, p2, cone, below, above;
+  Polygon tri, p1, p2, cone, above;
   tri.p[0] = a;
   tri.p[1] = b;
   tri.p[2] = c;
@@ -213,28 +214,31 @@ double clipped_tetrahedron(const Star& s, const Vec3& a, const Vec3& b, const Ve
     if (cone.n < 3 && g != start) continue;
     const Vec3& n = s.normal[gi];
     const double d = s.offset[gi];
-    // Below g's plane the ray leaves S after it crosses f: the cone over the polygon on f's plane.
-    // Beyond it the ray leaves S at g first: the cone over that part projected onto g's plane.
-    // A polygon on g's plane (f and g coplanar) is counted once, below.
+    // Below g's plane the ray leaves S after it crosses f: the cone over the polygon on f's plane. Beyond
+    // it the ray leaves S at g first: there the cone over the part beyond, Q+, is replaced by the cone
+    // over Q+ projected onto g's plane. Written as cone(Q) − [cone(Q+) − cone(Q+ projected)], the bracket
+    // (the volume between the two planes over Q+) vanishes as f and g become coplanar, whatever Q+ the
+    // clipping finds: where every vertex is within rounding of g's plane the signs that split the polygon
+    // are noise, and clipping both ways can return overlapping halves.
     bool any_below = false, any_above = false;
     for (int i = 0; i < cone.n; ++i) {
       const double h = n.dot(cone.p[i]) - d;
       any_below = any_below || h < 0;
       any_above = any_above || h > 0;
     }
-    if (!any_above) {
-      below = cone;
-      above.n = 0;
-    } else if (!any_below) {
-      below.n = 0;
-      above = cone;
-    } else {
-      clip(cone, -n, d, below);
-      clip(cone, n, -d, above);
+    double volume = signed_cone_volume(cone);
+    if (any_above) {
+      if (any_below) {
+        clip(cone, n, -d, above);
+      } else {
+        above = cone;
+      }
+      const double on_f = signed_cone_volume(above);
+      for (int i = 0; i < above.n; ++i) above.p[i] *= d / n.dot(above.p[i]);
+      volume -= on_f - signed_cone_volume(above);
     }
-    for (int i = 0; i < above.n; ++i) above.p[i] *= d / n.dot(above.p[i]);
-    const double volume = cone_volume(below) + cone_volume(above);
-    if (volume > 0) w.terms.emplace_back(g, volume);
+    // The polygons keep the orientation of f as seen from o (a radial projection preserves it).
+    if (volume != 0) w.terms.emplace_back(g, std::abs(volume));
     for (const int v : s.faces[gi])
       for (int j = s.vertex_faces_begin[v]; j < s.vertex_faces_begin[v + 1]; ++j) {
         const int h = s.vertex_faces[j];

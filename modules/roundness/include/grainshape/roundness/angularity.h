@@ -45,7 +45,7 @@ double intersection_volume(const Mesh& a, const Mesh& b);
 enum class OverlapMethod {
   /// Signed cones (star_intersection.h): each face's tetrahedron with the ellipsoid's centre clipped to
   /// the meshed ellipsoid, which is star-shaped about its centre. Linear time, parallel, no constructed
-  /// surface; 5–65× faster than corefinement on one thread (validation/roundness_speed). Falls back to
+  /// surface; 5–57× faster than corefinement on one thread (validation/roundness_speed). Falls back to
   /// Corefinement when the ellipsoid's map is not invertible or not finite (a zero semi-axis). On a
   /// self-intersecting particle it integrates the winding number, where corefinement may refuse.
   Cones,

@@ -12,10 +12,10 @@
 /// P need not be star-shaped or convex, nor contain o. When S is a triangle mesh star-shaped about o,
 /// S ∩ cone(g) = conv(o, g) for each of its faces g, so each clipped tetrahedron is a sum over the faces g
 /// whose cones meet cone(f) of V(conv(o, f) ∩ conv(o, g)): the triangle f clipped to cone(g) (three
-/// planes through o), split where it crosses g's plane, the part beyond g projected onto it, and two cone
-/// volumes. Exact in exact arithmetic; in double precision every term is a few rounded operations on
+/// planes through o), its part beyond g's plane clipped off and projected onto that plane, and cone
+/// volumes (written so that coplanar f and g need no decision which side each point is on). Exact in exact arithmetic; in double precision every term is a few rounded operations on
 /// coordinates relative to o, so the volume agrees with a corefinement of the two meshes to rounding
-/// (validation/roundness_speed: ≤ 5.3e-16 of V(S) on the timing set; tests/roundness require 1e-11).
+/// (validation/roundness_speed: ≤ 6.4e-16 of V(S) on the timing set; tests/roundness require 1e-11).
 ///
 /// On a self-intersecting surface the sum is ∫ w(x) dx over S with w the winding number of ∂P — the
 /// quantity that the divergence-theorem volume and moments of the same surface report.
