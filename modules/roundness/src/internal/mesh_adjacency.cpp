@@ -1,13 +1,12 @@
 #include "internal/mesh_adjacency.h"
 
 #include <grainshape/core/exceptions.h>
+#include <grainshape/core/mass_properties.h>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 
 #include "grainshape/support/validate_mesh.h"
 
@@ -34,26 +33,38 @@ void validate_mesh(const Mesh& mesh, const std::string& where) {
 MeshAdjacency build_adjacency(const Mesh& mesh) {
   MeshAdjacency adj;
   adj.neighbours.resize(static_cast<std::size_t>(mesh.num_vertices()));
-  std::unordered_map<std::uint64_t, int> edge_faces;
-  edge_faces.reserve(static_cast<std::size_t>(mesh.num_faces()) * 2);
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
       adj.neighbours[a].push_back(b);
       adj.neighbours[b].push_back(a);
-      const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
-      ++edge_faces[(lo << 32) | hi];
     }
-  for (auto& nb : adj.neighbours) {
+  // Each face with the edge {a, b} puts b once into a's list: after sorting, the length of b's run is the
+  // number of faces on the edge (counted at its smaller vertex).
+  for (std::size_t a = 0; a < adj.neighbours.size(); ++a) {
+    auto& nb = adj.neighbours[a];
     std::sort(nb.begin(), nb.end());
+    for (std::size_t i = 0; i < nb.size();) {
+      std::size_t j = i;
+      while (j < nb.size() && nb[j] == nb[i]) ++j;
+      if (static_cast<std::size_t>(nb[i]) > a) {
+        if (j - i == 1) ++adj.boundary_edges;
+        if (j - i > 2) ++adj.non_manifold_edges;
+      }
+      i = j;
+    }
     nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
   }
-  for (const auto& [key, count] : edge_faces) {
-    (void)key;
-    if (count == 1) ++adj.boundary_edges;
-    if (count > 2) ++adj.non_manifold_edges;
-  }
   return adj;
+}
+
+void require_solid(const Mesh& m, const std::string& where) {
+  validate_mesh(m, where);
+  const MeshAdjacency adj = build_adjacency(m);
+  if (adj.boundary_edges > 0 || adj.non_manifold_edges > 0)
+    throw TopologyError(where + ": not a closed manifold (" + std::to_string(adj.boundary_edges) + " boundary, " +
+                        std::to_string(adj.non_manifold_edges) + " non-manifold edges)");
+  if (!(signed_volume(m) > 0)) throw TopologyError(where + ": not outward (enclosed volume ≤ 0)");
 }
 
 Vertices area_weighted_normals(const Mesh& mesh) {
