@@ -49,7 +49,13 @@ int main(int argc, char** argv) {
   int grains = 0, better = 0, worse = 0;
   double worst_rel_loss = 0, max_gap = 0;
   for (const std::string& path : inputs) {
-    const imaging::ParticleInput in = imaging::load_particles(path);
+    imaging::ParticleInput in;
+    try {
+      in = imaging::load_particles(path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      continue;
+    }
     long count = 0;
     for (const Particle& p : in.particles) {
       if (limit >= 0 && count++ >= limit) break;

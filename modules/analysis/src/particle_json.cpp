@@ -219,7 +219,8 @@ Json roundness_json(const Roundness& r) {
 
 Json harkness_zervos_json(const HarknessZervosAngularity& h) {
   return Json{{"ellipsoid", to_string(h.ellipsoid.method)}, {"overlap_ratio", h.overlap_ratio},
-              {"overlap_volume", h.overlap_volume}, {"ellipsoid_volume", h.ellipsoid_volume}};
+              {"overlap_volume", h.overlap_volume}, {"ellipsoid_volume", h.ellipsoid_volume},
+              {"method", to_string(h.method)}};
 }
 
 /// "curvature" and "roundness" (docs/cli.md); each failure is {"error": ...} in its key.
