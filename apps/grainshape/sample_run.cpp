@@ -1,9 +1,14 @@
 #include "sample_run.h"
 
+#include "commands.h"
+
+#include "grainshape/analysis/analyse_sample.h"
+#include "grainshape/analysis/ordered_parallel.h"
 #include "grainshape/core/exceptions.h"
 
 #include <cerrno>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -133,6 +138,134 @@ void Progress::tick(const std::string& source, std::size_t n) {
 void Progress::clear() {
   if (enabled_ && shown_) std::cerr << "\r\x1b[K" << std::flush;
   shown_ = false;
+}
+
+void add_run_options(CLI::App* cmd, RunOptions& o) {
+  cmd->add_option("--jobs,-j", o.jobs,
+                  "Particles processed in parallel (default 0 = every core; 1 = serial); output identical for any value")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jsonl", o.jsonl_path,
+                  "Append one JSON object per particle to this file as each finishes (in input order), with its key");
+  cmd->add_flag("--resume", o.resume,
+                "With --jsonl: keep the particles an earlier run of the same command already wrote and do the rest");
+  cmd->add_flag("--quiet,-q", o.quiet, "No progress bar, per-particle or summary lines (warnings and errors still)");
+  cmd->add_flag("--verbose,-v", o.verbose, "A line per particle even for large runs");
+}
+
+std::vector<RunItem> load_run_items(const std::string& path, const InputOptions& options) {
+  LoadedInput input = load_input(path, options);
+  std::vector<RunItem> items(input.particles.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    items[i].particle = std::move(input.particles[i]);
+    if (i < input.info.size()) {
+      items[i].info = std::move(input.info[i]);
+      items[i].info_key = input.info_key;
+    }
+  }
+  return items;
+}
+
+ParticleRun::ParticleRun(const RunOptions& options, std::size_t inputs)
+    : options_(options), inputs_(inputs), progress_(!options.quiet) {
+  if (!options.jsonl_path.empty()) log_.emplace(options.jsonl_path, options.resume);
+}
+
+void ParticleRun::error(const std::string& message) {
+  progress_.clear();
+  report_error(message);
+}
+
+void ParticleRun::run(const std::vector<std::string>& files, const RunLoader& load,
+                      const std::function<void(RunItem&)>& work, const std::function<void(RunItem&)>& deliver) {
+  std::size_t next_file = 0, ordinal = 0, particles = 0;
+  std::deque<RunItem> pending; // the particles of the input being read, not yet handed to the pipeline
+  auto restore = [&](RunItem& it) {
+    if (!log_) return;
+    const Json& k = it.key;
+    if (const auto* records = log_->done(JsonlLog::key_string(k.value("source", std::string()), k.value("name", std::string()),
+                                                              k.value("hash", std::string())))) {
+      it.rows = *records;
+      it.restored = true;
+      it.particle.mesh = Mesh{};
+      it.clump = Clump{};
+    }
+  };
+  // Inputs are read in the pipeline's serial first stage, one at a time, when the previous one's
+  // particles have all entered the pipeline: an input (a labelled image) is read once, and only its
+  // particles and those in flight are held.
+  auto next = [&]() -> std::optional<RunItem> {
+    while (pending.empty()) {
+      if (next_file >= files.size()) return std::nullopt;
+      const std::string& path = files[next_file++];
+      RunItem failed;
+      failed.source = path;
+      failed.key = Json{{"source", path}, {"name", ""}, {"hash", ""}};
+      restore(failed); // an input that failed in an earlier run is not read again
+      if (failed.restored) {
+        failed.source_error = failed.rows.empty() ? std::string() : failed.rows.front().value("source_error", "");
+        failed.ordinal = ordinal++;
+        return failed;
+      }
+      std::vector<RunItem> items;
+      try {
+        items = load(path);
+        if (items.empty()) throw InvalidInputError(path + ": no particles");
+      } catch (const std::exception& e) {
+        failed.source_error = with_source(path, e.what());
+        failed.rows = {Json{{"source_error", failed.source_error}}};
+        failed.ordinal = ordinal++;
+        return failed;
+      }
+      const std::size_t n = items.size();
+      const bool line = !options_.quiet && (options_.verbose || (n <= few_ && inputs_ <= few_));
+      if (!line) suppressed_ = true;
+      progress_.add_total(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        RunItem& it = items[i];
+        it.ordinal = ordinal++;
+        it.particle_number = particles++;
+        it.source = path;
+        it.index = i;
+        it.count = n;
+        it.line = line;
+        if (it.key.is_null())
+          it.key = Json{{"source", path}, {"name", it.particle.name}, {"hash", geometry_hash(it.particle.mesh)}};
+        restore(it);
+        pending.push_back(std::move(it));
+      }
+    }
+    RunItem it = std::move(pending.front());
+    pending.pop_front();
+    return it;
+  };
+  run_in_order<RunItem>(
+      options_.jobs, next,
+      [&](RunItem& it) {
+        if (it.restored || !it.source_error.empty()) return;
+        work(it);
+        it.particle.mesh = Mesh{}; // dropped once its rows are made
+      },
+      [&](RunItem&& it) {
+        if (!it.restored) {
+          if (!it.source_error.empty()) error(it.source_error);
+          if (log_) log_->append(it.key, it.rows);
+        }
+        deliver(it);
+        if (it.source_error.empty()) progress_.tick(it.source);
+      });
+}
+
+void ParticleRun::finish(const char* verb, std::size_t particles, std::size_t failed, std::size_t unread) {
+  progress_.clear();
+  if (options_.quiet || !suppressed_) return;
+  std::ostringstream s;
+  s << "grainshape: " << verb << ' ' << particles << (particles == 1 ? " particle" : " particles") << " from " << inputs_
+    << (inputs_ == 1 ? " input" : " inputs") << " in " << number(progress_.elapsed()) << " s";
+  if (log_ && log_->resumed() > 0) s << " (" << log_->resumed() << " resumed from " << options_.jsonl_path << ")";
+  s << ": " << (particles - failed) << " ok, " << failed << " failed";
+  if (unread > 0) s << "; " << unread << (unread == 1 ? " input" : " inputs") << " could not be read";
+  s << '\n';
+  std::cerr << s.str();
 }
 
 bool write_text_atomic(const std::string& path, const std::string& text) {
