@@ -6,6 +6,7 @@
 
 #include "commands.h"
 
+#include "grainshape/analysis/analyse_sample.h"
 #include "grainshape/clump/clump.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
@@ -36,15 +37,6 @@ Json mat(const Eigen::Matrix3d& m) {
   for (int i = 0; i < 3; ++i) rows.push_back(vec(m.row(i).transpose()));
   return rows;
 }
-
-/// One particle or clump of the batch, with where it came from.
-struct Item {
-  std::string source;
-  std::string name;
-  bool is_clump = false;
-  Particle particle;
-  Clump clump;
-};
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -91,6 +83,8 @@ void report_error(const std::string& source, const std::string& message, Json& e
   errors.push_back(Json{{"source", source}, {"message", text}});
 }
 
+using Item = RunItem;
+
 /// Write items (all of one kind) with the target's writer (targets.h).
 ExportReport write_items(const ExportTarget& target, const std::vector<const Item*>& items, const std::string& path,
                          const ExportOptions& eo, const ExportTargetOptions& to) {
@@ -103,6 +97,29 @@ ExportReport write_items(const ExportTarget& target, const std::vector<const Ite
       ps.push_back(it->particle);
   }
   return write_export(target.name, ps, cs, path, eo, to);
+}
+
+/// The key of a clump file: its source and a hash of its spheres (centres, then radii as rows (r, 0, 0)).
+Json clump_key(const std::string& source, const Clump& c) {
+  Mesh m;
+  m.V.resize(2 * c.size(), 3);
+  m.V.topRows(c.size()) = c.centres;
+  m.V.bottomRows(c.size()).setZero();
+  m.V.bottomRows(c.size()).col(0) = c.radii;
+  return Json{{"source", source}, {"name", ""}, {"hash", geometry_hash(m)}};
+}
+
+Json exported_json(const Item& it, const ExportedParticle& p) {
+  return Json{{"source", it.source},
+              {"name", it.particle.name},
+              {"kind", it.is_clump ? "clump" : "mesh"},
+              {"written_as", p.name},
+              {"volume", json_number(p.volume)},
+              {"mass", json_number(p.mass)},
+              {"centroid", vec(p.centroid)},
+              {"principal_moments", vec(p.principal_moments)},
+              {"elements", p.elements},
+              {"pose", Json{{"rotation", mat(p.pose.rotation)}, {"translation", vec(p.pose.translation)}}}};
 }
 
 void add_common_options(CLI::App* c, ExportCommandOptions& o) {
@@ -148,6 +165,7 @@ CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& o) {
   c->add_option("--out", o.out, "Output file (directory for mercurydpm); default <stem of first FILE>_<target>...");
   add_common_options(c, o);
   add_input_options(c, o.input);
+  add_run_options(c, o.run);
   return c;
 }
 
@@ -217,40 +235,81 @@ int run_export(const ExportCommandOptions& o) {
     return exit_usage;
   }
 
+  if (o.run.resume && o.run.jsonl_path.empty()) {
+    std::cerr << "grainshape: --resume needs --jsonl PATH (the log of the run to resume)\n";
+    return exit_usage;
+  }
   Json errors = Json::array();
   bool failed = false;
+  std::size_t refused = 0, unread = 0;
   // Read every file; a file that cannot be read (or is the wrong kind for the target) is reported.
-  std::vector<Item> items;
-  for (const std::string& file : o.files) {
-    try {
-      const bool as_clump = clump_extension(file) || (fs::is_regular_file(file) && looks_like_clump_csv(file));
-      if (as_clump) {
-        if (!target->takes_clumps)
-          throw InvalidInputError("--to " + target->name +
-                                  " takes surface meshes, not clump files (x,y,z,r spheres)");
-        Item it;
-        it.source = file;
-        it.is_clump = true;
-        it.clump = read_clump_csv(file);
-        items.push_back(std::move(it));
-      } else {
-        if (!target->takes_meshes)
-          throw InvalidInputError("--to " + target->name +
-                                  " takes clump files (x,y,z,r CSV), not meshes: make one with `grainshape clump " +
-                                  file + " --out CLUMP.csv`");
-        ParticleSet ps = load_input(file, o.input).particles; // meshes, images, tet meshes, point clouds
-        for (Particle& p : ps) {
-          Item it;
-          it.source = file;
-          it.name = p.name;
-          it.particle = std::move(p);
-          items.push_back(std::move(it));
-        }
-      }
-    } catch (const std::exception& e) {
-      report_error(file, e.what(), errors);
-      failed = true;
+  auto load = [&](const std::string& file) -> std::vector<Item> {
+    const bool as_clump = clump_extension(file) || (fs::is_regular_file(file) && looks_like_clump_csv(file));
+    if (as_clump) {
+      if (!target->takes_clumps)
+        throw InvalidInputError("--to " + target->name + " takes surface meshes, not clump files (x,y,z,r spheres)");
+      std::vector<Item> one(1);
+      one[0].is_clump = true;
+      one[0].clump = read_clump_csv(file);
+      one[0].key = clump_key(file, one[0].clump);
+      return one;
     }
+    if (!target->takes_meshes)
+      throw InvalidInputError("--to " + target->name +
+                              " takes clump files (x,y,z,r CSV), not meshes: make one with `grainshape clump " + file +
+                              " --out CLUMP.csv`");
+    return load_run_items(file, o.input); // meshes, images, tet meshes, point clouds
+  };
+  // Each particle written alone into a scratch folder: the particles the writer refuses are found here,
+  // in parallel, and the batch below holds only the others. The row is what the writer reported.
+  const std::string scratch_name = o.out.empty() ? "particle" + target->suffix : fs::path(o.out).filename().string();
+  auto work = [&](Item& it) {
+    Json row{{"source", it.source}, {"name", it.particle.name}, {"kind", it.is_clump ? "clump" : "mesh"}};
+    std::error_code ec;
+    const fs::path scratch = fs::temp_directory_path(ec) /
+                             ("grainshape_export_" + std::to_string(::getpid()) + "_" + std::to_string(it.ordinal));
+    try {
+      fs::create_directories(scratch, ec);
+      const ExportReport r = write_items(*target, {&it}, (scratch / scratch_name).string(), eo, to);
+      Json written = Json::array();
+      for (const ExportedParticle& p : r.particles) {
+        Json e = exported_json(it, p);
+        for (const char* k : {"source", "name", "kind", "written_as"}) e.erase(k);
+        written.push_back(std::move(e));
+      }
+      row["written"] = written;
+    } catch (const std::exception& e) {
+      row["error"] = with_source(it.source, (it.particle.name.empty() ? "" : it.particle.name + ": ") + e.what());
+    }
+    fs::remove_all(scratch, ec);
+    it.rows = {row};
+  };
+  std::vector<Item> items;
+  try {
+    ParticleRun run(o.run, o.files.size());
+    run.keep_geometry(true); // the batch file needs every particle that passed
+    run.run(o.files, load, work, [&](Item& it) {
+      if (!it.source_error.empty()) {
+        errors.push_back(Json{{"source", it.source}, {"message", it.source_error}});
+        failed = true;
+        ++unread;
+        return;
+      }
+      const Json& row = it.rows.front();
+      if (row.contains("error")) {
+        const std::string message = row["error"].get<std::string>();
+        if (!it.restored) run.error(message);
+        errors.push_back(Json{{"source", it.source}, {"message", message}});
+        failed = true;
+        ++refused;
+        return;
+      }
+      items.push_back(std::move(it));
+    });
+    run.finish("checked", items.size() + refused, refused, unread);
+  } catch (const IOError& e) {
+    std::cerr << "grainshape: " << e.what() << '\n';
+    return exit_input;
   }
 
   std::string out = o.out;
@@ -272,58 +331,23 @@ int run_export(const ExportCommandOptions& o) {
   Json warnings = Json::array();
   for (auto& [path, group] : groups) {
     ExportReport report;
-    std::vector<const Item*> kept = group;
+    const std::vector<const Item*>& kept = group;
     try {
       report = write_items(*target, kept, path, eo, to);
-    } catch (const std::exception& batch_error) {
-      // Find the particles the writer refuses by writing each alone into a scratch directory, report
-      // those and write the others.
-      std::error_code ec;
-      const fs::path scratch = fs::temp_directory_path(ec) / ("grainshape_export_" + std::to_string(::getpid()));
-      fs::create_directories(scratch, ec);
-      std::vector<const Item*> good;
-      for (const Item* it : group) {
-        try {
-          write_items(*target, {it}, (scratch / fs::path(path).filename()).string(), eo, to);
-          good.push_back(it);
-        } catch (const std::exception& e) {
-          report_error(it->source, (it->name.empty() ? "" : it->name + ": ") + e.what(), errors);
-          failed = true;
-        }
-      }
-      fs::remove_all(scratch, ec);
-      kept = good;
-      if (kept.size() == group.size()) { // each alone is fine: the batch itself failed (e.g. the output)
-        report_error(path, batch_error.what(), errors);
-        failed = true;
-        continue;
-      }
-      if (kept.empty()) continue;
-      try {
-        report = write_items(*target, kept, path, eo, to);
-      } catch (const std::exception& e) {
-        report_error(path, e.what(), errors);
-        failed = true;
-        continue;
-      }
+    } catch (const std::exception& e) {
+      report_error(path, e.what(), errors); // each particle alone was fine: the batch itself failed (e.g. the output)
+      failed = true;
+      continue;
     }
     for (std::size_t i = 0; i < report.particles.size() && i < kept.size(); ++i) {
       const ExportedParticle& p = report.particles[i];
       const Item& it = *kept[i];
-      std::fprintf(stderr, "%s%s%s: %s %s, volume %.6g %s^3, mass %.6g, principal moments %.6g %.6g %.6g\n",
-                   it.source.c_str(), it.name.empty() ? "" : " ", it.name.c_str(), target->name.c_str(), p.name.c_str(),
-                   p.volume, unit_symbol(eo.output_unit).c_str(), p.mass, p.principal_moments(0),
-                   p.principal_moments(1), p.principal_moments(2));
-      particles.push_back(Json{{"source", it.source},
-                               {"name", it.name},
-                               {"kind", it.is_clump ? "clump" : "mesh"},
-                               {"written_as", p.name},
-                               {"volume", json_number(p.volume)},
-                               {"mass", json_number(p.mass)},
-                               {"centroid", vec(p.centroid)},
-                               {"principal_moments", vec(p.principal_moments)},
-                               {"elements", p.elements},
-                               {"pose", Json{{"rotation", mat(p.pose.rotation)}, {"translation", vec(p.pose.translation)}}}});
+      if (it.line)
+        std::fprintf(stderr, "%s%s%s: %s %s, volume %.6g %s^3, mass %.6g, principal moments %.6g %.6g %.6g\n",
+                     it.source.c_str(), it.particle.name.empty() ? "" : " ", it.particle.name.c_str(),
+                     target->name.c_str(), p.name.c_str(), p.volume, unit_symbol(eo.output_unit).c_str(), p.mass,
+                     p.principal_moments(0), p.principal_moments(1), p.principal_moments(2));
+      particles.push_back(exported_json(it, p));
     }
     for (const std::string& f : report.files) files.push_back(f);
     for (const std::string& w : report.warnings) {
@@ -344,8 +368,7 @@ int run_export(const ExportCommandOptions& o) {
     j["particles"] = particles;
     j["warnings"] = warnings;
     j["errors"] = errors;
-    std::ofstream f(o.json_path);
-    if (!(f << j.dump(2, ' ', false, Json::error_handler_t::replace) << '\n')) {
+    if (!write_text_atomic(o.json_path, j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n")) {
       std::cerr << "grainshape: " << o.json_path << ": cannot write\n";
       return exit_input;
     }

@@ -5,6 +5,7 @@
 /// `grainshape convert IN OUT --to TARGET ...`, the same for one input file.
 
 #include "commands.h"
+#include "sample_run.h"
 
 #include <CLI/CLI.hpp>
 
@@ -32,6 +33,7 @@ struct ExportCommandOptions {
   double ls_cells_per_deq = 20; ///< yade-levelset: cells per equivalent diameter when ls_spacing is 0
   int ls_surface_nodes = 0;     ///< yade-levelset: YADE's nSurfNodes (0: about one per cell of surface)
   InputOptions input; ///< images, tetrahedral meshes, point clouds (inputs.h); convert: ConvertOptions::inputs
+  RunOptions run;     ///< --jobs, --jsonl, --resume, --quiet, --verbose (export only, not convert --to)
 };
 
 /// Registers `export` on `app`; returns it (test ->parsed() after parsing).
@@ -40,8 +42,10 @@ CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& options);
 /// Adds --to and the export options to the `convert` subcommand (options.files stays empty).
 void add_convert_export_options(CLI::App* convert, ExportCommandOptions& options);
 
-/// Runs export: one stderr line per particle written, errors as "grainshape: <file>: <problem>", the
-/// JSON report in json_path. Returns 0; 1 for a usage error (unknown target, missing --density/--units);
+/// Runs export: each particle (or clump file) written alone for the target into a scratch folder, in
+/// parallel (--jobs), which is its check and its JSONL row; then the batch file of every particle that
+/// passed, in input order. One stderr line per particle written (a progress bar and a summary line for
+/// many), errors as "grainshape: <file>: <problem>", the JSON report in json_path. Returns 0; 1 for a usage error (unknown target, missing --density/--units);
 /// 2 when some input could not be read or written (the other particles are still written).
 int run_export(const ExportCommandOptions& options);
 

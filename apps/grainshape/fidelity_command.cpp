@@ -86,16 +86,44 @@ Json selection_json(const Selection& s) {
   return j;
 }
 
+/// A particle's sweep as the report holds it (its JSON row, from this run or restored from the log): the
+/// charts and the distribution matching read it from there, so a resumed run's outputs equal an
+/// uninterrupted one's.
 struct ParticleResult {
   std::string file, name, stem;
-  FidelityReport report;
+  Json row;
   bool ok = false;
 };
+
+double json_value(const Json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+/// The value of metric `name` at a level's JSON (NaN when failed or null).
+double level_value(const Json& level, const std::string& name) {
+  if (!level.contains("values")) return std::nan("");
+  const Json& v = level["values"];
+  return v.contains(name) ? json_value(v[name]) : std::nan("");
+}
+
+/// The CSV rows of a particle's levels.
+std::string csv_rows(const ParticleResult& r, const std::vector<std::string>& names) {
+  std::ostringstream csv;
+  for (const Json& l : r.row["levels"]) {
+    const bool faces = l.value("kind", "") == to_string(FidelityLevel::Kind::Faces);
+    const bool ok = !l.contains("error");
+    csv << csv_field(r.file) << ',' << csv_field(r.name) << ',' << l.value("kind", "") << ',' << csv_field(l.value("method", ""))
+        << ',' << l["target"].dump() << ',' << l["count"].dump() << ',' << (faces ? g17(json_value(l["hausdorff"])) : "")
+        << ',' << (faces ? g17(json_value(l["volume_change"])) : "") << ',' << csv_field(l.value("error", ""));
+    for (const std::string& n : names) csv << ',' << (ok ? g17(level_value(l, n)) : "");
+    for (const std::string& n : names) csv << ',' << (ok && l.contains("errors") && l["errors"].contains(n) ? g17(json_value(l["errors"][n])) : "");
+    csv << '\n';
+  }
+  return csv.str();
+}
 
 void write_charts(const std::vector<ParticleResult>& results, const std::vector<std::string>& names,
                   const std::vector<std::string>& methods, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  auto chart = [&](const std::string& metric, std::size_t mi, FidelityLevel::Kind kind, const std::string& method,
+  auto chart = [&](const std::string& metric, FidelityLevel::Kind kind, const std::string& method,
                    const std::string& x_label, const std::string& path) {
     LineChart c;
     c.title = metric + (kind == FidelityLevel::Kind::Faces ? " vs faces" : " vs spheres (" + method + ")");
@@ -106,12 +134,14 @@ void write_charts(const std::vector<ParticleResult>& results, const std::vector<
       if (!r.ok) continue;
       ChartSeries s;
       s.label = r.stem;
-      s.reference = r.report.levels.front().values[mi];
+      const Json& levels = r.row["levels"];
+      s.reference = level_value(levels.front(), metric);
       s.has_reference = true;
-      for (const FidelityLevel& l : r.report.levels) {
-        if (l.kind != kind || (kind == FidelityLevel::Kind::Spheres && l.method != method)) continue;
-        s.x.push_back(static_cast<double>(l.count));
-        s.y.push_back(l.ok() ? l.values[mi] : std::nan(""));
+      for (const Json& l : levels) {
+        if (l.value("kind", "") != to_string(kind) || (kind == FidelityLevel::Kind::Spheres && l.value("method", "") != method))
+          continue;
+        s.x.push_back(l["count"].get<double>());
+        s.y.push_back(level_value(l, metric));
       }
       // ascending x for the polyline
       std::vector<std::size_t> order(s.x.size());
@@ -128,16 +158,17 @@ void write_charts(const std::vector<ParticleResult>& results, const std::vector<
   };
   bool any_faces = false, any_spheres = false;
   for (const ParticleResult& r : results)
-    for (const FidelityLevel& l : r.report.levels) {
-      any_faces = any_faces || l.kind == FidelityLevel::Kind::Faces;
-      any_spheres = any_spheres || l.kind == FidelityLevel::Kind::Spheres;
-    }
+    if (r.ok)
+      for (const Json& l : r.row["levels"]) {
+        any_faces = any_faces || l.value("kind", "") == to_string(FidelityLevel::Kind::Faces);
+        any_spheres = any_spheres || l.value("kind", "") == to_string(FidelityLevel::Kind::Spheres);
+      }
   for (std::size_t mi = 0; mi < names.size(); ++mi) {
     const std::string stem = safe(names[mi]);
-    if (any_faces) chart(names[mi], mi, FidelityLevel::Kind::Faces, "", "faces", dir + "/" + stem + "_faces.svg");
+    if (any_faces) chart(names[mi], FidelityLevel::Kind::Faces, "", "faces", dir + "/" + stem + "_faces.svg");
     if (any_spheres)
       for (const std::string& m : methods)
-        chart(names[mi], mi, FidelityLevel::Kind::Spheres, m, "spheres", dir + "/" + stem + "_spheres_" + m + ".svg");
+        chart(names[mi], FidelityLevel::Kind::Spheres, m, "spheres", dir + "/" + stem + "_spheres_" + m + ".svg");
   }
 }
 
@@ -178,6 +209,7 @@ CLI::App* add_fidelity_command(CLI::App& app, FidelityCommandOptions& o) {
   c->add_option("--match-seed", o.match_seed, "--match-distribution: seed of the choice inside a bin (default 1)");
   c->add_option("--match-csv", o.match_csv, "--match-distribution: write the selection list here (CSV)");
   add_input_options(c, o.input);
+  add_run_options(c, o.run);
   return c;
 }
 
@@ -251,91 +283,112 @@ int run_fidelity(const FidelityCommandOptions& o) {
   std::map<ClumpMethod, std::vector<long>> selected_spheres; // spheres of each, per method
   if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
 
-  for (const std::string& file : o.files) {
-    LoadedInput input;
+  if (o.run.resume && o.run.jsonl_path.empty()) {
+    std::cerr << "grainshape: --resume needs --jsonl PATH (the log of the run to resume)\n";
+    return exit_usage;
+  }
+  // One particle's sweep and selection (on the pool): its JSON row, and the selected models written.
+  auto work = [&](RunItem& it) {
+    const Particle& p = it.particle;
+    const std::string file_stem = std::filesystem::path(it.source).stem().string();
+    const std::string stem = safe(it.count > 1 ? file_stem + "_" + std::to_string(it.index) : file_stem);
+    Json pj;
+    pj["file"] = it.source;
+    pj["particle"] = p.name;
+    if (!it.info_key.empty()) pj[it.info_key] = it.info;
     try {
-      input = load_input(file, o.input);
+      const FidelityReport report =
+          fidelity_sweep(p.mesh, o.faces, o.spheres, o.spheres.empty() ? std::vector<ClumpMethod>{} : methods, fo);
+      Json levels = Json::array();
+      for (const FidelityLevel& l : report.levels) levels.push_back(level_json(l, names));
+      pj["levels"] = levels;
+      if (o.select) {
+        SelectionOptions so;
+        so.tolerances = tolerances;
+        so.max_spheres = o.max_spheres;
+        so.fidelity = fo;
+        Json sel;
+        const std::vector<double>& original = report.levels.front().values; // the sweep's, same options
+        const Selection fs = select_faces(p.mesh, so, &original);
+        Json fj = selection_json(fs);
+        if (fs.found && !o.out_dir.empty()) {
+          const std::string path = o.out_dir + "/" + stem + "_faces" + std::to_string(fs.level.count) + "." + o.format;
+          write_mesh(path, fs.level.mesh);
+          fj["file"] = path;
+        }
+        sel["faces"] = fj;
+        if (select_spheres_too) {
+          Json sj = Json::object();
+          for (ClumpMethod m : methods) {
+            const Selection ss = select_spheres(p.mesh, m, so, &original);
+            Json mj = selection_json(ss);
+            if (ss.found && !o.out_dir.empty()) {
+              const std::string path =
+                  o.out_dir + "/" + stem + "_" + to_string(m) + "_spheres" + std::to_string(ss.level.count) + ".csv";
+              write_clump_csv(ss.level.clump, path);
+              mj["file"] = path;
+            }
+            sj[to_string(m)] = mj;
+          }
+          sel["spheres"] = sj;
+        }
+        pj["selection"] = sel;
+      }
     } catch (const std::exception& e) {
-      failed = true;
-      std::cerr << "grainshape: " << with_source(file, e.what()) << '\n';
-      doc["particles"].push_back({{"file", file}, {"error", with_source(file, e.what())}});
-      continue;
+      pj.erase("levels");
+      pj.erase("selection");
+      pj["error"] = with_source(it.source, std::string(p.name.empty() ? "" : p.name + ": ") + e.what());
     }
-    const std::string file_stem = std::filesystem::path(file).stem().string();
-    for (std::size_t pi = 0; pi < input.particles.size(); ++pi) {
-      const Particle& p = input.particles[pi];
-      ParticleResult r;
-      r.file = file;
-      r.name = p.name;
-      r.stem = safe(input.particles.size() > 1 ? file_stem + "_" + std::to_string(pi) : file_stem);
-      Json pj;
-      pj["file"] = file;
-      pj["particle"] = p.name;
-      if (pi < input.info.size()) pj[input.info_key] = input.info[pi];
-      try {
-        r.report = fidelity_sweep(p.mesh, o.faces, o.spheres, o.spheres.empty() ? std::vector<ClumpMethod>{} : methods, fo);
-        r.ok = true;
-        Json levels = Json::array();
-        for (const FidelityLevel& l : r.report.levels) {
-          levels.push_back(level_json(l, names));
-          csv << csv_field(file) << ',' << csv_field(p.name) << ',' << to_string(l.kind) << ',' << csv_field(l.method) << ','
-              << l.target << ',' << l.count << ',' << (l.hausdorff >= 0 ? g17(l.hausdorff) : "") << ','
-              << (l.kind == FidelityLevel::Kind::Faces ? g17(l.volume_change) : "") << ',' << csv_field(l.error);
-          for (std::size_t i = 0; i < names.size(); ++i) csv << ',' << (l.ok() ? g17(l.values[i]) : "");
-          for (std::size_t i = 0; i < names.size(); ++i) csv << ',' << (l.ok() ? g17(l.errors[i]) : "");
-          csv << '\n';
-        }
-        pj["levels"] = levels;
-        if (o.select) {
-          SelectionOptions so;
-          so.tolerances = tolerances;
-          so.max_spheres = o.max_spheres;
-          so.fidelity = fo;
-          Json sel;
-          const std::vector<double>& original = r.report.levels.front().values; // the sweep's, same options
-          const Selection fs = select_faces(p.mesh, so, &original);
-          Json fj = selection_json(fs);
-          if (fs.found) {
-            selected_faces.push_back(fs.level.count);
-            if (!o.out_dir.empty()) {
-              const std::string path = o.out_dir + "/" + r.stem + "_faces" + std::to_string(fs.level.count) + "." + o.format;
-              write_mesh(path, fs.level.mesh);
-              fj["file"] = path;
-            }
-          }
-          sel["faces"] = fj;
-          if (select_spheres_too) {
-            Json sj = Json::object();
-            for (ClumpMethod m : methods) {
-              const Selection ss = select_spheres(p.mesh, m, so, &original);
-              Json mj = selection_json(ss);
-              if (ss.found) {
-                selected_spheres[m].push_back(ss.level.count);
-                if (!o.out_dir.empty()) {
-                  const std::string path = o.out_dir + "/" + r.stem + "_" + to_string(m) + "_spheres" + std::to_string(ss.level.count) + ".csv";
-                  write_clump_csv(ss.level.clump, path);
-                  mj["file"] = path;
-                }
-              }
-              sj[to_string(m)] = mj;
-            }
-            sel["spheres"] = sj;
-          }
-          pj["selection"] = sel;
-        }
-        std::size_t failed_levels = 0;
-        for (const FidelityLevel& l : r.report.levels) failed_levels += l.ok() ? 0 : 1;
-        std::fprintf(stderr, "%s: %s: %zu levels%s\n", file.c_str(), p.name.c_str(), r.report.levels.size(),
-                     failed_levels ? (", " + std::to_string(failed_levels) + " failed (see the JSON)").c_str() : "");
-      } catch (const std::exception& e) {
+    it.rows = {pj};
+  };
+  std::size_t failures = 0, unread = 0;
+  try {
+    ParticleRun run(o.run, o.files.size());
+    run.run(o.files, [&](const std::string& path) { return load_run_items(path, o.input); }, work, [&](RunItem& it) {
+      if (!it.source_error.empty()) {
         failed = true;
-        const std::string msg = with_source(file, std::string(p.name.empty() ? "" : p.name + ": ") + e.what());
-        std::cerr << "grainshape: " << msg << '\n';
-        pj["error"] = msg;
+        ++unread;
+        doc["particles"].push_back({{"file", it.source}, {"error", it.source_error}});
+        return;
+      }
+      const Json& pj = it.rows.front();
+      ParticleResult r;
+      r.file = it.source;
+      r.name = pj.value("particle", "");
+      const std::string file_stem = std::filesystem::path(it.source).stem().string();
+      r.stem = safe(it.count > 1 ? file_stem + "_" + std::to_string(it.index) : file_stem);
+      r.row = pj;
+      r.ok = !pj.contains("error") && pj.contains("levels");
+      if (!r.ok) {
+        failed = true;
+        ++failures;
+        if (!it.restored) run.error(pj.value("error", ""));
+      } else {
+        csv << csv_rows(r, names);
+        if (o.select) {
+          const Json& sel = pj["selection"];
+          if (sel["faces"].value("found", false)) selected_faces.push_back(sel["faces"]["count"].get<long>());
+          if (select_spheres_too)
+            for (ClumpMethod m : methods) {
+              const Json& mj = sel["spheres"][to_string(m)];
+              if (mj.value("found", false)) selected_spheres[m].push_back(mj["count"].get<long>());
+            }
+        }
+        if (it.line && !it.restored) {
+          std::size_t failed_levels = 0;
+          for (const Json& l : pj["levels"]) failed_levels += l.contains("error") ? 1 : 0;
+          run.progress().clear();
+          std::fprintf(stderr, "%s: %s: %zu levels%s\n", it.source.c_str(), r.name.c_str(), pj["levels"].size(),
+                       failed_levels ? (", " + std::to_string(failed_levels) + " failed (see the JSON)").c_str() : "");
+        }
       }
       doc["particles"].push_back(pj);
       results.push_back(std::move(r));
-    }
+    });
+    run.finish("swept", results.size(), failures, unread);
+  } catch (const IOError& e) {
+    std::cerr << "grainshape: " << e.what() << '\n';
+    return exit_input;
   }
 
   if (o.select) {
@@ -366,17 +419,22 @@ int run_fidelity(const FidelityCommandOptions& o) {
     // Originals and their models at one level, placed in the ternary diagram by the first dimension source.
     std::vector<ShapePoint> originals, candidates;
     std::vector<const ParticleResult*> owner;
+    const int iS = fidelity_metric_index(FidelityMetric::S, fo), iI = fidelity_metric_index(FidelityMetric::I, fo),
+              iL = fidelity_metric_index(FidelityMetric::L, fo);
     for (const ParticleResult& r : results) {
       if (!r.ok) continue;
-      const FidelityLevel& orig = r.report.levels.front();
-      const FidelityLevel* level = nullptr;
-      for (const FidelityLevel& l : r.report.levels)
-        if (l.kind == FidelityLevel::Kind::Faces && l.target == o.match_level && l.ok()) level = &l;
-      auto point = [&](const FidelityLevel& l) {
+      const Json& levels = r.row["levels"];
+      const Json& orig = levels.front();
+      const Json* level = nullptr;
+      for (const Json& l : levels)
+        if (l.value("kind", "") == to_string(FidelityLevel::Kind::Faces) && l["target"].get<long>() == o.match_level &&
+            !l.contains("error"))
+          level = &l;
+      auto point = [&](const Json& l) {
         FormDimensions d;
-        d.S = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::S))];
-        d.I = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::I))];
-        d.L = l.values[static_cast<std::size_t>(r.report.index(FidelityMetric::L))];
+        d.S = level_value(l, names[static_cast<std::size_t>(iS)]);
+        d.I = level_value(l, names[static_cast<std::size_t>(iI)]);
+        d.L = level_value(l, names[static_cast<std::size_t>(iL)]);
         return shape_point(d);
       };
       try {
@@ -438,11 +496,11 @@ int run_fidelity(const FidelityCommandOptions& o) {
   }
 
   try {
-    if (!o.csv_path.empty()) write_file(o.csv_path, csv.str());
+    if (!o.csv_path.empty() && !write_text_atomic(o.csv_path, csv.str())) throw IOError(o.csv_path + ": cannot write");
     if (!o.charts_dir.empty()) write_charts(results, names, o.methods, o.charts_dir);
     const std::string text = doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
     if (o.json_path.empty()) std::cout << text;
-    else write_file(o.json_path, text);
+    else if (!write_text_atomic(o.json_path, text)) throw IOError(o.json_path + ": cannot write");
   } catch (const std::exception& e) {
     std::cerr << "grainshape: " << e.what() << '\n';
     return exit_input;

@@ -7,6 +7,7 @@
 /// (docs/fidelity.md).
 
 #include "inputs.h"
+#include "sample_run.h"
 
 #include <CLI/CLI.hpp>
 
@@ -41,6 +42,7 @@ struct FidelityCommandOptions {
   std::uint64_t match_seed = 1;
   std::string match_csv;    ///< the selection list as CSV
   InputOptions input;
+  RunOptions run; ///< --jobs, --jsonl, --resume, --quiet, --verbose
 };
 
 /// Registers the subcommand on `app`.

@@ -117,15 +117,20 @@ int run(int argc, char** argv) {
   ReportOptions report;
   CLI::App* report_cmd = app.add_subcommand(
       "report", "Sample statistics, class counts, grading curve and charts of characterise results (JSON or JSONL)");
-  report_cmd->add_option("results", report.inputs, "characterise --json reports or --jsonl logs; each file is a series")
+  report_cmd->add_option("results", report.inputs,
+                         "characterise --json reports or --jsonl logs (each file is a series), and clump --json/--jsonl "
+                         "results (each clump drawn with its particle)")
       ->required();
-  report_cmd->add_option("--out", report.out_dir, "Folder to write (created): summary.json, summary.csv, SVG charts")
+  report_cmd->add_option("--out", report.out_dir,
+                         "Folder to write (created): summary.json, summary.csv, SVG charts and their PNG copies, index.html")
       ->required();
   report_cmd->add_option("--dims", report.dims,
                          "Dimension source of the sizes and charts (default: the first in each file, e.g. min_volume)");
   bool report_no_meshes = false;
   report_cmd->add_flag("--no-meshes", report_no_meshes,
                        "Do not re-read the particles' surfaces for the 3-D view of index.html (boxes and spheres only)");
+  bool report_no_png = false;
+  report_cmd->add_flag("--no-png", report_no_png, "Do not write PNG copies of the SVG charts (rsvg-convert)");
 
   ConvertOptions convert;
   CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a mesh file to another format (height data: to X3P)");
@@ -168,6 +173,7 @@ int run(int argc, char** argv) {
   if (list_formats || formats_cmd->parsed()) return run_formats();
   if (report_cmd->parsed()) {
     report.meshes = !report_no_meshes;
+    report.png = !report_no_png;
     return run_report(report);
   }
   if (info_cmd->parsed()) {

@@ -13,12 +13,19 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <numbers>
 #include <sstream>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 namespace grainshape::cli {
 
@@ -30,6 +37,7 @@ struct Series {
   std::string name, source;
   std::vector<Json> particles; ///< without errors
   std::size_t errors = 0;
+  bool clumps = false; ///< `grainshape clump` results: not a series, the clumps of the other series' particles
 };
 
 /// Subtrees that hold no per-particle index (positions, frames, tensors, provenance, lists).
@@ -100,6 +108,9 @@ Series read_series(const std::string& path) {
   }
   if (whole) {
     for (const Json& p : doc["particles"]) add(p);
+  } else if (doc.is_object() && doc.contains("clump") && doc.contains("file")) { // `clump --json` of one particle
+    doc.erase("grainshape_version");
+    add(doc);
   } else if (first != std::string::npos && text[first] == '{') { // JSONL: one record per line
     std::istringstream lines(text);
     std::string line;
@@ -114,9 +125,70 @@ Series read_series(const std::string& path) {
       }
     }
   } else {
-    throw std::runtime_error(path + ": not a characterise JSON report or JSONL log");
+    throw std::runtime_error(path + ": not a characterise or clump JSON report or JSONL log");
   }
+  for (const Json& p : s.particles)
+    if (!(p.contains("clump") && p.contains("file") && !p.contains("source"))) return s;
+  s.clumps = !s.particles.empty() || s.errors > 0;
   return s;
+}
+
+/// The spheres [[x, y, z, r], ...] of a particle's clump: its own "clump" entry, else the clump results
+/// of the same source and particle name (`grainshape clump` rows: "file", "particle", "clump").
+const Json* clump_spheres(const Json& p, const std::map<std::pair<std::string, std::string>, const Json*>& clumps) {
+  if (p.contains("clump") && p["clump"].is_object() && p["clump"].contains("xyzr")) return &p["clump"]["xyzr"];
+  const auto it = clumps.find({p.value("source", ""), p.value("name", "")});
+  return it == clumps.end() ? nullptr : it->second;
+}
+
+/// The PNG copy of every SVG chart (rsvg-convert of Debian's librsvg2-bin, at the SVG's own size) for
+/// documents. The program is looked up on PATH; none found: the message says the PNGs were skipped.
+/// Returns the number written; false in `ok` when rsvg-convert failed on one.
+std::size_t png_copies(const std::filesystem::path& dir, const std::vector<std::string>& svgs, bool& ok) {
+  std::string exe;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    const std::filesystem::path candidate = std::filesystem::path(d.empty() ? "." : d) / "rsvg-convert";
+    if (::access(candidate.c_str(), X_OK) == 0) {
+      exe = candidate.string();
+      break;
+    }
+  }
+  if (exe.empty()) {
+    std::cerr << "grainshape: PNG copies of the charts skipped: rsvg-convert not found (Debian package librsvg2-bin); "
+                 "the SVGs are written\n";
+    return 0;
+  }
+  std::size_t written = 0;
+  for (const std::string& svg : svgs) {
+    const std::string in = (dir / svg).string();
+    const std::string png = (dir / std::filesystem::path(svg).replace_extension(".png")).string();
+    const std::string tmp = png + ".tmp" + std::to_string(::getpid());
+    std::vector<std::string> args = {exe, "--format=png", "--output=" + tmp, in};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    int status = 0;
+    if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0 || waitpid(pid, &status, 0) != pid ||
+        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      std::cerr << "grainshape: " << png << ": rsvg-convert failed\n";
+      ok = false;
+      continue;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, png, ec);
+    if (ec) {
+      std::cerr << "grainshape: " << png << ": cannot write the PNG copy: " << ec.message() << '\n';
+      ok = false;
+      continue;
+    }
+    ++written;
+  }
+  return written;
 }
 
 Json summary_json(const ValueSummary& v) {
@@ -194,13 +266,25 @@ std::string particle_meshes(const std::vector<ReportParticle>& rows, const std::
 } // namespace
 
 int run_report(const ReportOptions& o) {
-  std::vector<Series> series;
+  std::vector<Series> series, clump_results;
   try {
-    for (const std::string& p : o.inputs) series.push_back(read_series(p));
+    for (const std::string& p : o.inputs) {
+      Series s = read_series(p);
+      (s.clumps ? clump_results : series).push_back(std::move(s));
+    }
   } catch (const std::exception& e) {
     std::cerr << "grainshape: " << e.what() << '\n';
     return exit_input;
   }
+  if (series.empty()) {
+    std::cerr << "grainshape: no characterise results among the inputs (clump results are shown with the particles "
+                 "they belong to)\n";
+    return exit_input;
+  }
+  std::map<std::pair<std::string, std::string>, const Json*> clumps; // (source, particle name) -> spheres
+  for (const Series& c : clump_results)
+    for (const Json& r : c.particles)
+      if (r["clump"].contains("xyzr")) clumps[{r.value("file", ""), r.value("particle", "")}] = &r["clump"]["xyzr"];
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   if (ec) {
@@ -212,6 +296,9 @@ int run_report(const ReportOptions& o) {
   doc["series"] = Json::array();
   std::string csv = "series,quantity,count,mean,sd,min,p05,p10,p25,p50,p75,p90,p95,max\n";
   std::vector<PointSeries> zingg, angelidakis, sneed_folk, sphericity, convexity, wadell, angularity;
+  // Box plots per class: sphericity, convexity and roundness by the Zingg and the Angelidakis class.
+  const char* const box_indices[3] = {"sphericity_wadell", "convexity", "roundness.wadell"};
+  std::vector<ClassSeries> by_zingg[3], by_angelidakis[3];
   LineChart grading{"Grading curve (mass passing)", "sieve size", "percent passing", true, {}};
   for (const Series& s : series) {
     // The dimension source: --dims, else the first "form" entry of the first particle.
@@ -227,6 +314,8 @@ int run_report(const ReportOptions& o) {
     std::vector<double> sizes, masses;
     PointSeries z{s.name, {}, {}}, a{s.name, {}, {}}, sf{s.name, {}, {}}, sp{s.name, {}, {}}, cv{s.name, {}, {}},
         wd{s.name, {}, {}}, an{s.name, {}, {}};
+    ClassSeries bz[3], ba[3];
+    for (int k = 0; k < 3; ++k) bz[k].label = ba[k].label = s.name;
     for (const Json& p : s.particles) {
       std::map<std::string, double> flat;
       flatten(p, "", flat);
@@ -250,6 +339,17 @@ int run_report(const ReportOptions& o) {
                                                          ag["compactness"].get<double>());
           ++classes[base + ".refined"][to_string(rc)];
           if (it.key() == source) {
+            for (int k = 0; k < 3; ++k) {
+              const double v = flat.count(box_indices[k]) ? flat[box_indices[k]] : NAN;
+              if (f.contains("zingg") && f["zingg"].contains("class")) {
+                bz[k].classes.push_back(f["zingg"]["class"].get<std::string>());
+                bz[k].values.push_back(v);
+              }
+              if (ag.contains("class")) {
+                ba[k].classes.push_back(ag["class"].get<std::string>());
+                ba[k].values.push_back(v);
+              }
+            }
             z.x.push_back(I / L);
             z.y.push_back(S / I);
             a.x.push_back(ag["flatness"].get<double>());
@@ -317,6 +417,10 @@ int run_report(const ReportOptions& o) {
     convexity.push_back(std::move(cv));
     wadell.push_back(std::move(wd));
     angularity.push_back(std::move(an));
+    for (int k = 0; k < 3; ++k) {
+      by_zingg[k].push_back(std::move(bz[k]));
+      by_angelidakis[k].push_back(std::move(ba[k]));
+    }
   }
   const std::filesystem::path dir(o.out_dir);
   std::vector<std::pair<std::string, std::string>> files = {
@@ -332,10 +436,23 @@ int run_report(const ReportOptions& o) {
       {"roundness.svg", histogram_svg(wadell, "Wadell roundness", "roundness", 0, 1, 20)},
       {"angularity.svg", histogram_svg(angularity, "Kong-Fonseca angularity", "angularity", 0, 1, 20)},
       {"grading.svg", to_svg(grading)}};
+  const char* const box_names[3] = {"sphericity", "convexity", "roundness"};
+  const char* const box_titles[3] = {"Wadell sphericity", "Convexity", "Wadell roundness"};
+  for (int k = 0; k < 3; ++k)
+    files.emplace_back(std::string(box_names[k]) + "_by_zingg.svg",
+                       box_plot_svg(by_zingg[k], std::string(box_titles[k]) + " per Zingg class", box_names[k], 0, 1));
+  for (int k = 0; k < 3; ++k)
+    files.emplace_back(std::string(box_names[k]) + "_by_angelidakis.svg",
+                       box_plot_svg(by_angelidakis[k], std::string(box_titles[k]) + " per Angelidakis class",
+                                    box_names[k], 0, 1));
   // The HTML page: the charts inline, the particle table, the 3-D view (report_html.h).
   std::vector<ReportParticle> rows;
+  std::size_t with_clump = 0;
   for (const Series& s : series)
-    for (const Json& p : s.particles) rows.push_back({s.name, &p});
+    for (const Json& p : s.particles) {
+      rows.push_back({s.name, &p, clump_spheres(p, clumps)});
+      with_clump += rows.back().clump != nullptr;
+    }
   std::vector<std::pair<std::string, std::string>> charts(files.begin() + 2, files.end());
   std::string first_source = o.dims;
   for (const Json& js : doc["series"])
@@ -349,17 +466,29 @@ int run_report(const ReportOptions& o) {
   if (ec)
     std::cerr << "grainshape: warning: " << three.string() << " could not be copied beside the page (" << ec.message()
               << "): index.html has no 3-D view; install Debian's libjs-three\n";
-  for (const auto& [name, text] : files)
+  std::vector<std::string> svgs;
+  for (const auto& [name, text] : files) {
     if (!write_text_atomic((dir / name).string(), text)) {
       std::cerr << "grainshape: " << (dir / name).string() << ": cannot write the report\n";
       return exit_input;
     }
+    if (std::filesystem::path(name).extension() == ".svg") svgs.push_back(name);
+  }
+  bool png_ok = true;
+  const std::size_t pngs = o.png ? png_copies(dir, svgs, png_ok) : 0;
   std::size_t n = 0;
   for (const Series& s : series) n += s.particles.size();
-  std::cerr << "grainshape: report of " << n << " particles in " << series.size()
-            << " series -> " << o.out_dir << " (index.html, summary.json, summary.csv, " << charts.size()
-            << " charts): open " << (dir / "index.html").string() << " in a browser\n";
-  return exit_success;
+  std::size_t clump_records = 0;
+  for (const Series& c : clump_results) clump_records += c.particles.size();
+  std::cerr << "grainshape: report of " << n << " particles in " << series.size() << " series";
+  if (!clump_results.empty()) std::cerr << ", " << with_clump << " with a clump";
+  std::cerr << " -> " << o.out_dir << " (index.html, summary.json, summary.csv, " << charts.size() << " charts";
+  if (pngs > 0) std::cerr << " as SVG and PNG";
+  std::cerr << "): open " << (dir / "index.html").string() << " in a browser\n";
+  if (clump_records > clumps.size() || with_clump < clumps.size())
+    std::cerr << "grainshape: warning: " << (clump_records - std::min(clump_records, with_clump))
+              << " clump results match no particle (matched by source path and particle name)\n";
+  return png_ok ? exit_success : exit_input;
 }
 
 } // namespace grainshape::cli

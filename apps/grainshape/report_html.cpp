@@ -64,7 +64,7 @@ const char* const kScript = R"JS(
   renderer.setSize(view.clientWidth, view.clientHeight, false);
   renderer.setClearColor(0xffffff, 1);
   var camera = new THREE.PerspectiveCamera(35, view.clientWidth / view.clientHeight, 0.001, 1000);
-  var scene = null, angle = 0, radius = 1, target = new THREE.Vector3();
+  var scene = null, clump = null, angle = 0, radius = 1, target = new THREE.Vector3();
   function mat(rows) { var m = new THREE.Matrix4(); m.set(rows[0][0], rows[1][0], rows[2][0], 0, rows[0][1], rows[1][1], rows[2][1], 0, rows[0][2], rows[1][2], rows[2][2], 0, 0, 0, 0, 1); return m; }
   function wire(geometry, colour, m, centre) {
     var w = new THREE.LineSegments(new THREE.EdgesGeometry(geometry), new THREE.LineBasicMaterial({ color: colour }));
@@ -99,6 +99,18 @@ const char* const kScript = R"JS(
     }
     if (d.inscribed) { scene.add(wire(new THREE.SphereGeometry(d.inscribed.radius, 20, 12), 0xd62728, null, d.inscribed.center)); shown.push('inscribed sphere (red)'); }
     if (d.bounding) { scene.add(wire(new THREE.SphereGeometry(d.bounding.radius, 20, 12), 0x9467bd, null, d.bounding.center)); shown.push('bounding sphere (purple)'); }
+    clump = null;
+    if (d.clump && d.clump.length) {
+      clump = new THREE.Group();
+      var cm = new THREE.MeshLambertMaterial({ color: 0xff7f0e, transparent: true, opacity: 0.5 });
+      d.clump.forEach(function (s) {
+        var b = new THREE.Mesh(new THREE.SphereGeometry(s[3], 20, 14), cm);
+        b.position.set(s[0], s[1], s[2]);
+        clump.add(b);
+      });
+      scene.add(clump);
+      shown.push('clump of ' + d.clump.length + ' spheres (orange)');
+    }
     target.set(centre[0], centre[1], centre[2]);
     radius = 3.6 * (d.bounding ? d.bounding.radius : (d.box ? 0.6 * Math.max.apply(null, d.box.dimensions) : 1));
     info.textContent = d.label + ': ' + (shown.length ? shown.join(', ') : 'nothing to show');
@@ -113,12 +125,30 @@ const char* const kScript = R"JS(
   }
   view.addEventListener('mousemove', function (e) { if (e.buttons) { angle -= e.movementX * 0.01; draw(); } });
   rows.forEach(function (r) { r.addEventListener('click', function () { show(parseInt(r.id.slice(1), 10)); }); });
+  function pixels() {
+    var gl = renderer.getContext(), px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+    gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px;
+  }
   if (rows.length) {
     show(0);
-    var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight, px = new Uint8Array(w * h * 4), lit = 0;
-    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    var px = pixels(), lit = 0;
     for (var k = 0; k < px.length; k += 4) if (px[k] < 250 || px[k + 1] < 250 || px[k + 2] < 250) ++lit;
     document.body.setAttribute('data-canvas-pixels', String(lit));
+  }
+  // The first particle with a clump: the pixels its spheres change (drawn, then hidden).
+  var first = rows.filter(function (r) { var d = JSON.parse(r.getAttribute('data-shape')); return d.clump && d.clump.length; })[0];
+  if (first) {
+    show(parseInt(first.id.slice(1), 10));
+    var with_clump = pixels();
+    clump.visible = false; draw();
+    var without = pixels(), changed = 0;
+    for (var q = 0; q < with_clump.length; q += 4)
+      if (Math.abs(with_clump[q] - without[q]) + Math.abs(with_clump[q + 1] - without[q + 1]) + Math.abs(with_clump[q + 2] - without[q + 2]) > 30) ++changed;
+    clump.visible = true; draw();
+    document.body.setAttribute('data-clump-spheres', String(clump.children.length));
+    document.body.setAttribute('data-clump-pixels', String(changed));
+    show(0);
   }
   document.body.setAttribute('data-ready', 'yes');
 })();
@@ -138,7 +168,7 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
        "#view{width:520px;height:420px;border:1px solid #ccc} .scroll{max-height:420px;overflow:auto}\n"
        "</style></head>\n<body>\n<h1>grainshape report</h1>\n";
   h << "<p>grainshape " << escape(summary.value("grainshape_version", "")) << "; dimension source of sizes and charts: <code>"
-    << escape(src) << "</code>. Files beside this page: summary.json, summary.csv, the charts as SVG.</p>\n";
+    << escape(src) << "</code>. Files beside this page: summary.json, summary.csv, the charts as SVG (and PNG for documents).</p>\n";
   // Summary: per series, a few headline statistics, the classes and the grading values.
   h << "<h2>Summary</h2>\n<table><thead><tr><th>series</th><th>particles</th><th>errors</th>";
   const char* headline[] = {"d_eq", "sphericity_wadell", "convexity", "roundness.wadell", "roundness.angularity_kong_fonseca"};
@@ -177,7 +207,7 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
       {"sphericity", "/sphericity_wadell"}, {"convexity", "/convexity"}, {"S", f + "/dimensions/0"},
       {"I", f + "/dimensions/1"}, {"L", f + "/dimensions/2"}, {"Zingg", f + "/zingg/class"},
       {"Angelidakis", f + "/angelidakis/class"}, {"Sneed & Folk", f + "/sneed_folk_class"},
-      {"roundness", "/roundness/wadell"}, {"angularity", "/roundness/angularity_kong_fonseca"}};
+      {"roundness", "/roundness/wadell"}, {"angularity", "/roundness/angularity_kong_fonseca"}, {"clump", ""}};
   for (const auto& c : columns) h << "<th>" << escape(c.first) << "</th>";
   h << "</tr></thead><tbody>\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
@@ -197,10 +227,15 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
         }
     if (p.contains("inscribed_sphere") && p["inscribed_sphere"].contains("center")) shape["inscribed"] = p["inscribed_sphere"];
     if (p.contains("bounding_sphere") && p["bounding_sphere"].contains("center")) shape["bounding"] = p["bounding_sphere"];
+    if (particles[i].clump) shape["clump"] = *particles[i].clump;
     h << "<tr id=\"p" << i << "\" data-shape=\"" << escape(shape.dump(-1, ' ', false, Json::error_handler_t::replace))
       << "\">";
-    for (const auto& c : columns)
-      h << "<td>" << (c.second.empty() ? escape(particles[i].series) : cell(at(p, c.second))) << "</td>";
+    for (const auto& c : columns) {
+      if (c.first == "clump")
+        h << "<td>" << (particles[i].clump ? std::to_string(particles[i].clump->size()) + " spheres" : std::string()) << "</td>";
+      else
+        h << "<td>" << (c.second.empty() ? escape(particles[i].series) : cell(at(p, c.second))) << "</td>";
+    }
     h << "</tr>\n";
   }
   h << "</tbody></table></div>\n<div><canvas id=\"view\" width=\"520\" height=\"420\"></canvas><p id=\"view-info\"></p></div></div>\n"

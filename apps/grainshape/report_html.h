@@ -4,7 +4,7 @@
 /// (inline SVG), a sortable, filterable table of every particle, and a 3-D view (three.js from Debian's
 /// libjs-three, copied beside the page as three.min.js) of the particle clicked: its surface (from
 /// particles.js beside the page, decimated for display) with its minimal box, fitted ellipsoid and
-/// inscribed and bounding spheres.
+/// inscribed and bounding spheres, and its clump when the results hold one.
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +19,7 @@ namespace grainshape::cli {
 struct ReportParticle {
   std::string series;
   const nlohmann::ordered_json* particle = nullptr;
+  const nlohmann::ordered_json* clump = nullptr; ///< its clump's spheres [[x, y, z, r], ...], or none
 };
 
 /// The page. `charts` are (title, SVG text) in display order; `dimension_source` names the "form" entry

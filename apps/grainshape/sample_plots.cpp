@@ -2,10 +2,13 @@
 
 #include "svg_chart.h"
 
+#include "grainshape/analysis/sample_statistics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace grainshape::cli {
@@ -192,6 +195,89 @@ std::string histogram_svg(const std::vector<PointSeries>& series, const std::str
     << ") rotate(-90)\" text-anchor=\"middle\">fraction of particles</text>\n";
   std::vector<PointSeries> legend_series = series;
   for (PointSeries& p : legend_series) p.y.assign(p.x.size(), 0.0);
+  s << legend(legend_series, L + PW + 25, T + 10) << "</svg>\n";
+  return s.str();
+}
+
+std::string box_plot_svg(const std::vector<ClassSeries>& series, const std::string& title, const std::string& y_label,
+                         double lo, double hi) {
+  const double W = 760, H = 460, L = 70, T = 50, PW = 480, PH = 320;
+  std::set<std::string> names;
+  for (const ClassSeries& c : series)
+    for (std::size_t k = 0; k < c.classes.size() && k < c.values.size(); ++k)
+      if (std::isfinite(c.values[k])) names.insert(c.classes[k]);
+  const std::vector<std::string> classes(names.begin(), names.end());
+  auto py = [&](double v) { return T + PH * (1 - (std::clamp(v, lo, hi) - lo) / (hi - lo)); };
+  std::ostringstream s;
+  s << header(W, H, title);
+  s << "<rect x=\"" << f1(L) << "\" y=\"" << f1(T) << "\" width=\"" << f1(PW) << "\" height=\"" << f1(PH)
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (int k = 0; k <= 5; ++k) {
+    const double v = lo + (hi - lo) * k / 5;
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    s << "<line x1=\"" << f1(L) << "\" y1=\"" << f1(py(v)) << "\" x2=\"" << f1(L + PW) << "\" y2=\"" << f1(py(v))
+      << "\" stroke=\"#eee\"/><text x=\"" << f1(L - 8) << "\" y=\"" << f1(py(v) + 4) << "\" text-anchor=\"end\">" << b
+      << "</text>\n";
+  }
+  const double cw = classes.empty() ? PW : PW / static_cast<double>(classes.size());
+  const double bw = 0.8 * cw / static_cast<double>(std::max<std::size_t>(1, series.size()));
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < series.size(); ++i) {
+      std::vector<double> v;
+      for (std::size_t k = 0; k < series[i].classes.size() && k < series[i].values.size(); ++k)
+        if (series[i].classes[k] == classes[c] && std::isfinite(series[i].values[k])) v.push_back(series[i].values[k]);
+      total += v.size();
+      if (v.empty()) continue;
+      std::sort(v.begin(), v.end());
+      const ValueSummary q = summarise_values(v);
+      const double iqr = q.p75 - q.p25;
+      double wlo = q.p25, whi = q.p75;
+      for (const double x : v)
+        if (x >= q.p25 - 1.5 * iqr) {
+          wlo = std::min(wlo, x);
+          break;
+        }
+      for (auto it = v.rbegin(); it != v.rend(); ++it)
+        if (*it <= q.p75 + 1.5 * iqr) {
+          whi = std::max(whi, *it);
+          break;
+        }
+      const double x0 = L + cw * static_cast<double>(c) + 0.1 * cw + bw * static_cast<double>(i), xm = x0 + bw / 2;
+      const char* col = colour(i);
+      s << "<line x1=\"" << f1(xm) << "\" y1=\"" << f1(py(wlo)) << "\" x2=\"" << f1(xm) << "\" y2=\"" << f1(py(whi))
+        << "\" stroke=\"" << col << "\"/>"
+        << "<line x1=\"" << f1(xm - bw / 4) << "\" y1=\"" << f1(py(wlo)) << "\" x2=\"" << f1(xm + bw / 4) << "\" y2=\""
+        << f1(py(wlo)) << "\" stroke=\"" << col << "\"/>"
+        << "<line x1=\"" << f1(xm - bw / 4) << "\" y1=\"" << f1(py(whi)) << "\" x2=\"" << f1(xm + bw / 4) << "\" y2=\""
+        << f1(py(whi)) << "\" stroke=\"" << col << "\"/>\n"
+        << "<rect x=\"" << f1(x0 + 0.1 * bw) << "\" y=\"" << f1(py(q.p75)) << "\" width=\"" << f1(0.8 * bw)
+        << "\" height=\"" << f1(std::max(0.0, py(q.p25) - py(q.p75))) << "\" fill=\"" << col
+        << "\" fill-opacity=\"0.25\" stroke=\"" << col << "\"/>"
+        << "<line x1=\"" << f1(x0 + 0.1 * bw) << "\" y1=\"" << f1(py(q.p50)) << "\" x2=\"" << f1(x0 + 0.9 * bw)
+        << "\" y2=\"" << f1(py(q.p50)) << "\" stroke=\"" << col << "\" stroke-width=\"2\"/>\n";
+      for (const double x : v)
+        if (x < wlo || x > whi)
+          s << "<circle cx=\"" << f1(xm) << "\" cy=\"" << f1(py(x)) << "\" r=\"2.5\" fill=\"none\" stroke=\"" << col
+            << "\"/>\n";
+    }
+    s << "<text x=\"" << f1(L + cw * (static_cast<double>(c) + 0.5)) << "\" y=\"" << f1(T + PH + 18)
+      << "\" text-anchor=\"middle\">" << escape(classes[c]) << "</text><text x=\"" << f1(L + cw * (static_cast<double>(c) + 0.5))
+      << "\" y=\"" << f1(T + PH + 34) << "\" text-anchor=\"middle\" fill=\"#666\" font-size=\"11\">n = " << total
+      << "</text>\n";
+  }
+  s << "<text transform=\"translate(" << f1(L - 48) << ' ' << f1(T + PH / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
+    << escape(y_label) << "</text>\n";
+  std::vector<PointSeries> legend_series;
+  for (const ClassSeries& c : series) {
+    PointSeries p{c.label, {}, {}};
+    for (const double v : c.values) {
+      p.x.push_back(v);
+      p.y.push_back(0);
+    }
+    legend_series.push_back(std::move(p));
+  }
   s << legend(legend_series, L + PW + 25, T + 10) << "</svg>\n";
   return s.str();
 }

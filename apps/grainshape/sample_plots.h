@@ -30,4 +30,18 @@ std::string ternary_svg(const std::vector<PointSeries>& series, const std::strin
 std::string histogram_svg(const std::vector<PointSeries>& series, const std::string& title, const std::string& x_label,
                           double lo, double hi, int bins);
 
+/// One series of a box plot: a class name and a value per particle (non-finite values are skipped).
+struct ClassSeries {
+  std::string label;
+  std::vector<std::string> classes;
+  std::vector<double> values;
+};
+
+/// Box plots of the values per class (classes along x in alphabetical order, one box per series side by
+/// side in the series' colour), over [lo, hi]: the box spans the quartiles and the line is the median
+/// (Hyndman & Fan definition 7, as summary.json), whiskers reach the furthest values within 1.5 × IQR of
+/// the box (Tukey 1977), values beyond are drawn as points; n per class below its name.
+std::string box_plot_svg(const std::vector<ClassSeries>& series, const std::string& title, const std::string& y_label,
+                         double lo, double hi);
+
 } // namespace grainshape::cli

@@ -186,8 +186,10 @@ void ParticleRun::run(const std::vector<std::string>& files, const RunLoader& lo
                                                               k.value("hash", std::string())))) {
       it.rows = *records;
       it.restored = true;
-      it.particle.mesh = Mesh{};
-      it.clump = Clump{};
+      if (!keep_geometry_) {
+        it.particle.mesh = Mesh{};
+        it.clump = Clump{};
+      }
     }
   };
   // Inputs are read in the pipeline's serial first stage, one at a time, when the previous one's
@@ -243,7 +245,7 @@ void ParticleRun::run(const std::vector<std::string>& files, const RunLoader& lo
       [&](RunItem& it) {
         if (it.restored || !it.source_error.empty()) return;
         work(it);
-        it.particle.mesh = Mesh{}; // dropped once its rows are made
+        if (!keep_geometry_) it.particle.mesh = Mesh{}; // dropped once its rows are made
       },
       [&](RunItem&& it) {
         if (!it.restored) {

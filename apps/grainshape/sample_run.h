@@ -123,6 +123,9 @@ public:
   void run(const std::vector<std::string>& files, const RunLoader& load, const std::function<void(RunItem&)>& work,
            const std::function<void(RunItem&)>& deliver);
   Progress& progress() { return progress_; }
+  /// Keep each item's mesh (or clump) after `work` and for restored items, for a command that writes all
+  /// of them at the end (export's one batch file).
+  void keep_geometry(bool keep) { keep_geometry_ = keep; }
   /// Erases the progress bar, then prints "grainshape: message".
   void error(const std::string& message);
   /// The one summary line of a run whose per-particle lines were not shown: "grainshape: <verb> N
@@ -134,7 +137,7 @@ private:
   std::size_t inputs_;
   std::optional<JsonlLog> log_;
   Progress progress_;
-  bool suppressed_ = false;
+  bool suppressed_ = false, keep_geometry_ = false;
   static constexpr std::size_t few_ = 20; ///< up to this many particles (and inputs), a line per particle
 };
 

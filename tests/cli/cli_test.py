@@ -1250,8 +1250,10 @@ def test_tet_mesh_inputs():
     close(back["particles"][0]["volume"], 8.0, 1e-12, "written body volume")
     # characterise, clump and export read the same bodies.
     run("characterise", msh, "--no-inscribed-sphere", "--no-self-intersections", expect=0)
-    doc, _ = clump_json("--method", "edt", "--spheres", "2", "--no-quality", msh)
-    check(doc["particle"] == "small" and doc["tet_mesh"]["tetrahedra"] == 6, f"clump of the first body: {doc['particle']}")
+    p = run("clump", "--method", "edt", "--spheres", "2", "--no-quality", msh, expect=0)
+    rows = json.loads(p.stdout)["particles"]  # every body is clumped: a "particles" list
+    check([r["particle"] for r in rows] == ["small", "big"] and rows[0]["tet_mesh"]["tetrahedra"] == 6
+          and all(r["clump"]["spheres"] == 2 and len(r["clump"]["xyzr"]) == 2 for r in rows), f"clumps of both bodies: {rows}")
     run("export", msh, "--to", "vtk", "--density", "1", "--units", "m", "--out", os.path.join(WORK, "two.vtk"),
         expect=0)
     # Bad input: an unsupported element type, exit 2, one line naming the file and the line.
@@ -1318,8 +1320,11 @@ def test_convert_image():
     # Two labels cannot go into one mesh file.
     p = run("convert", image, os.path.join(WORK, "both.ply"), expect=2)
     one_error_line(p, image)
-    doc, _ = clump_json("--method", "favier", "--spheres", "2", "--no-quality", "--image-voxel-size", "2", image)
+    doc, _ = clump_json("--method", "favier", "--spheres", "2", "--no-quality", "--image-voxel-size", "2", "--labels", "4",
+                        image)
     check(doc["particle"] == "label 4" and doc["image"]["voxel_size"] == [2, 2, 2], f"clump of label 4: {doc}")
+    p = run("clump", "--method", "favier", "--spheres", "2", "--no-quality", "--image-voxel-size", "2", image, expect=0)
+    check([r["particle"] for r in json.loads(p.stdout)["particles"]] == ["label 4", "label 9"], "every label clumped")
 
 
 def main(cases=None):
