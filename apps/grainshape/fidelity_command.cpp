@@ -485,7 +485,8 @@ int run_fidelity(const FidelityCommandOptions& o) {
       dj["original_counts"] = m.original_counts;
       dj["selected_counts"] = m.selected_counts;
       if (!o.match_csv.empty()) write_file(o.match_csv, mcsv.str());
-      std::fprintf(stderr, "shape distribution at %ld faces: total variation %.3f -> %.3f, EMD %.4f -> %.4f\n", o.match_level,
+      if (!o.run.quiet)
+        std::fprintf(stderr, "shape distribution at %ld faces: total variation %.3f -> %.3f, EMD %.4f -> %.4f\n", o.match_level,
                    m.before.total_variation, m.after.total_variation, m.before.earth_movers, m.after.earth_movers);
     } catch (const std::exception& e) {
       failed = true;

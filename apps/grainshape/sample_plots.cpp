@@ -207,6 +207,21 @@ std::string box_plot_svg(const std::vector<ClassSeries>& series, const std::stri
     for (std::size_t k = 0; k < c.classes.size() && k < c.values.size(); ++k)
       if (std::isfinite(c.values[k])) names.insert(c.classes[k]);
   const std::vector<std::string> classes(names.begin(), names.end());
+  // The axis: the data's range rounded out to tenths of [lo, hi], so that a narrow spread stays readable.
+  double dmin = hi, dmax = lo;
+  for (const ClassSeries& c : series)
+    for (const double v : c.values)
+      if (std::isfinite(v)) {
+        dmin = std::min(dmin, v);
+        dmax = std::max(dmax, v);
+      }
+  if (dmin <= dmax) {
+    const double step = (hi - lo) / 10;
+    const double a = lo + step * std::floor((std::max(dmin, lo) - lo) / step);
+    const double b = lo + step * std::ceil((std::min(dmax, hi) - lo) / step);
+    lo = a;
+    hi = b > a ? b : a + step;
+  }
   auto py = [&](double v) { return T + PH * (1 - (std::clamp(v, lo, hi) - lo) / (hi - lo)); };
   std::ostringstream s;
   s << header(W, H, title);

@@ -38,7 +38,7 @@ struct ClassSeries {
 };
 
 /// Box plots of the values per class (classes along x in alphabetical order, one box per series side by
-/// side in the series' colour), over [lo, hi]: the box spans the quartiles and the line is the median
+/// side in the series' colour), on an axis spanning the values' range rounded out to tenths of [lo, hi]: the box spans the quartiles and the line is the median
 /// (Hyndman & Fan definition 7, as summary.json), whiskers reach the furthest values within 1.5 × IQR of
 /// the box (Tukey 1977), values beyond are drawn as points; n per class below its name.
 std::string box_plot_svg(const std::vector<ClassSeries>& series, const std::string& title, const std::string& y_label,

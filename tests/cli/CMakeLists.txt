@@ -62,6 +62,16 @@ foreach(case jobs_identical kill_and_resume torn_and_foreign_lines resume_usage 
       $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sample_${case} ${case})
   set_tests_properties(cli.sample_${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300)
 endforeach()
+# clump, export and fidelity over many particles (tests/cli/commands_sample_cli_test.py).
+foreach(command clump export fidelity)
+  foreach(case jobs_identical kill_and_resume torn_line bad_input)
+    add_test(NAME cli.${command}_${case}
+      COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/commands_sample_cli_test.py
+        $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/${command}_${case}
+        ${command}_${case})
+    set_tests_properties(cli.${command}_${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 400)
+  endforeach()
+endforeach()
 # The report page in headless Chromium (skipped without chromium).
 add_test(NAME cli.report_in_browser
   COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
