@@ -88,7 +88,9 @@ const char* const kScript = R"JS(
       if (g.setAttribute) g.setAttribute('position', attr); else g.addAttribute('position', attr);
       g.setIndex(p.F);
       g.computeVertexNormals();
-      scene.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0xc8a060, side: THREE.DoubleSide })));
+      // With a clump the surface is see-through: the spheres lie mostly inside it.
+      var hasClump = d.clump && d.clump.length;
+      scene.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0xc8a060, side: THREE.DoubleSide, transparent: !!hasClump, opacity: hasClump ? 0.35 : 1, depthWrite: !hasClump })));
       shown.push('surface');
     }
     if (d.box) { scene.add(wire(new THREE.BoxGeometry(d.box.dimensions[0], d.box.dimensions[1], d.box.dimensions[2]), 0x1f77b4, mat(d.box.axes), d.box.center)); shown.push('minimal box (blue)'); }
@@ -102,7 +104,7 @@ const char* const kScript = R"JS(
     clump = null;
     if (d.clump && d.clump.length) {
       clump = new THREE.Group();
-      var cm = new THREE.MeshLambertMaterial({ color: 0xff7f0e, transparent: true, opacity: 0.5 });
+      var cm = new THREE.MeshLambertMaterial({ color: 0xff7f0e });
       d.clump.forEach(function (s) {
         var b = new THREE.Mesh(new THREE.SphereGeometry(s[3], 20, 14), cm);
         b.position.set(s[0], s[1], s[2]);

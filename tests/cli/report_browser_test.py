@@ -36,8 +36,12 @@ def test_report_in_browser():
     run("characterise", SAMPLE, "--labels", "1,2,3,4,5,6,7,8", "--no-inscribed-sphere", "--no-roundness", "--json",
         os.path.join(d, "sample.json"), expect=0)
     run("characterise", GRAIN, "--json", os.path.join(d, "rock.json"), expect=0)
+    # the clumps of two grains, drawn in their 3-D views
+    run("clump", SAMPLE, "--labels", "2,3", "--method", "favier", "--spheres", "4", "--no-quality", "--jsonl",
+        os.path.join(d, "clumps.jsonl"), "--json", os.path.join(d, "clumps.json"), expect=0)
     out = os.path.join(d, "report")
-    run("report", os.path.join(d, "sample.json"), os.path.join(d, "rock.json"), "--out", out, expect=0)
+    run("report", os.path.join(d, "sample.json"), os.path.join(d, "rock.json"), os.path.join(d, "clumps.jsonl"), "--out",
+        out, expect=0)
     page = "file://" + os.path.abspath(os.path.join(out, "index.html"))
     p = chromium("--window-size=1300,1800", "--dump-dom", page)
     body = re.search(r"<body[^>]*>", p.stdout)
@@ -48,6 +52,12 @@ def test_report_in_browser():
     pixels = int(re.search(r'data-canvas-pixels="(\d+)"', body).group(1))
     check(pixels > 2000, f"the 3-D view drew {pixels} pixels")
     check(p.stdout.count("<tr id=\"p") == 9, "the particle table does not have 9 rows")
+    check(p.stdout.count("<figure") == 14, "not 14 charts on the page (histograms, diagrams, grading, box plots)")
+    # the first particle with a clump (label 2) was drawn with and without its spheres: they changed pixels
+    spheres = re.search(r'data-clump-spheres="(\d+)"', body)
+    check(spheres is not None and spheres.group(1) == "4", f"no clump of 4 spheres drawn: {body}")
+    changed = int(re.search(r'data-clump-pixels="(\d+)"', body).group(1))
+    check(changed > 500, f"the clump changed {changed} pixels of the 3-D view")
     shot = os.path.join(d, "shot.png")
     chromium("--window-size=1300,1800", f"--screenshot={shot}", page)
     check(os.path.exists(shot), "no screenshot")

@@ -9,6 +9,7 @@ import json
 import os
 import random
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -182,11 +183,69 @@ def test_report():
     for name in ("zingg.svg", "angelidakis_ternary.svg", "sneed_folk_ternary.svg", "grading.svg", "sphericity.svg"):
         text = open(os.path.join(out, name)).read()
         check(text.startswith("<svg") and text.count("<circle") + text.count("<polyline") >= 2, f"{name} is empty")
-    # the same input twice gives the same bytes
+    # box plots per class: one box per class that has particles, its n the class count over both series
+    both = dict(counts)
+    for q in json.load(open(os.path.join(d, "b.json")))["particles"]:
+        c = q["form"]["min_volume"]["zingg"]["class"]
+        both[c] = both.get(c, 0) + 1
+    box = open(os.path.join(out, "sphericity_by_zingg.svg")).read()
+    for c, n in both.items():
+        check(f">{c}</text>" in box and f"n = {n}<" in box, f"the Zingg box plot lacks class {c} (n = {n})")
+    check(box.count("<rect") >= 2 + len(both), "one box per class")  # the background, the frame and the boxes
+    for name in ("convexity_by_zingg.svg", "roundness_by_zingg.svg", "sphericity_by_angelidakis.svg",
+                 "convexity_by_angelidakis.svg", "roundness_by_angelidakis.svg"):
+        check(open(os.path.join(out, name)).read().startswith("<svg"), f"no {name}")
+    # a PNG copy of every SVG chart (rsvg-convert, Debian librsvg2-bin, when installed)
+    svgs = sorted(n for n in os.listdir(out) if n.endswith(".svg"))
+    have_rsvg = shutil.which("rsvg-convert") is not None
+    for name in svgs:
+        png = os.path.join(out, name[:-4] + ".png")
+        if have_rsvg:
+            check(open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{png} is not a PNG")
+    # the same input twice gives the same bytes, PNGs included (the same rsvg-convert and fonts)
     run("report", os.path.join(d, "r.json"), os.path.join(d, "b.jsonl"), "--out", out + "2", expect=0)
     for name in os.listdir(out):
         check(filecmp.cmp(os.path.join(out, name), os.path.join(out + "2", name), shallow=False), f"{name} differs")
     run("report", os.path.join(d, "r.csv"), "--out", out + "3", expect=2)
+    # without rsvg-convert: the SVGs and the page, and a line saying the PNGs were skipped
+    env = dict(os.environ, PATH=os.path.join(d, "no_such_bin"))
+    q = subprocess.run([t.BINARY, "report", os.path.join(d, "r.json"), "--out", out + "4"], capture_output=True,
+                       text=True, env=env, timeout=300)
+    check(q.returncode == 0 and "PNG copies of the charts skipped" in q.stderr, f"no skip message: {q.stderr}")
+    names = os.listdir(out + "4")
+    check(not any(n.endswith(".png") for n in names) and "zingg.svg" in names and "index.html" in names,
+          f"without rsvg-convert: {names}")
+    run("report", os.path.join(d, "r.json"), "--out", out + "5", "--no-png", expect=0)
+    check(not any(n.endswith(".png") for n in os.listdir(out + "5")), "--no-png wrote PNGs")
+
+
+def test_report_clumps():
+    # clump results among the report's inputs: not a series; each clump belongs to its particle (source, name)
+    d = os.path.join(WORK, "rc")
+    os.makedirs(d)
+    run(*FAST[:3], "1,2,3,4,5,6", *FAST[4:], "--json", os.path.join(d, "r.json"), expect=0)
+    run("clump", SAMPLE, "--labels", "2,4,7", "--method", "favier", "--spheres", "3", "--no-quality", "--jsonl",
+        os.path.join(d, "c.jsonl"), "--json", os.path.join(d, "c.json"), expect=0)
+    out = os.path.join(d, "report")
+    p = run("report", os.path.join(d, "r.json"), os.path.join(d, "c.jsonl"), "--out", out, expect=0)
+    check("6 particles in 1 series, 2 with a clump" in p.stderr, f"unexpected stderr: {p.stderr}")
+    check("1 clump results match no particle" in p.stderr, f"label 7 has no particle: {p.stderr}")
+    html = open(os.path.join(out, "index.html")).read()
+    clumps = json.load(open(os.path.join(d, "c.json")))["particles"]
+    rows = re.findall(r'<tr id="p(\d+)" data-shape="([^"]*)"', html)
+    check(len(rows) == 6, f"{len(rows)} table rows")
+    for i, shape in rows:
+        d_shape = json.loads(shape.replace("&quot;", '"').replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&"))
+        name = d_shape["label"].rsplit("[", 1)[1].rstrip("]")
+        expected = [c["clump"]["xyzr"] for c in clumps if c["particle"] == name]
+        check(d_shape.get("clump") == (expected[0] if expected else None), f"{name}: clump {d_shape.get('clump')}")
+    check(html.count(">3 spheres</td>") == 2, "the clump column")
+    # the one-particle document of `clump --json` works too, and gives the same page
+    run("clump", SAMPLE, "--labels", "2", "--method", "favier", "--spheres", "3", "--no-quality", "--json",
+        os.path.join(d, "c2.json"), expect=0)
+    p = run("report", os.path.join(d, "r.json"), os.path.join(d, "c2.json"), "--out", out + "2", "--no-png", expect=0)
+    check("1 with a clump" in p.stderr, f"{p.stderr}")
+    run("report", os.path.join(d, "c.jsonl"), "--out", out + "3", expect=2)  # clumps alone: nothing to report
 
 
 if __name__ == "__main__":
