@@ -3,7 +3,7 @@ rows; one ctest test per case (tests/cli/CMakeLists.txt), named <command>_<check
 
 usage: commands_sample_cli_test.py BINARY DATA_DIR WORK_DIR CASE — the helpers and exit codes of cli_test.py.
 Every command runs in its own folder with relative output paths, so that two runs' files can be compared
-byte for byte. The sample is examples/images/synthetic_sample.mhd (216 synthetic grains).
+byte for byte. The sample is examples/images/synthetic_sample.mhd (216 synthetic grains; 60 or 24 of them).
 """
 
 import filecmp
@@ -23,21 +23,23 @@ check = t.check
 WORK = t.WORK
 SAMPLE = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "images",
                                       "synthetic_sample.mhd"))
-LABELS30 = ",".join(str(i) for i in range(1, 31))
+LABELS60 = ",".join(str(i) for i in range(1, 61))
+LABELS24 = ",".join(str(i) for i in range(1, 25))
 
 # Per command: the arguments of a run over many particles (outputs relative to the run's folder) and the
-# verb of its summary line. Cheap settings (about 2-8 s a run on two cores) that still do the real work.
+# verb of its summary line and its particle count. Cheap settings (1-3 s a run on two cores) that still do
+# the real work; more than 20 particles, so that the runs print a summary line.
 COMMANDS = {
-    # every grain; EDT clumps of 3 spheres, each written to c.csv, c_2.csv, ... (--out numbering)
-    "clump": (["clump", SAMPLE, "--method", "edt", "--spheres", "3", "--div", "20", "--no-quality", "--out", "c.csv",
-               "--json", "r.json"], "clumped", 216),
-    # every grain into one VTK file; the JSON lists each particle as written in the batch
-    "export": (["export", SAMPLE, "--to", "vtk", "--density", "2650", "--units", "mm", "--out", "e.vtk", "--json",
-                "r.json"], "checked", 216),
-    # 30 grains: a faces level, the CSV, the charts and the distribution matching made from the rows
-    "fidelity": (["fidelity", SAMPLE, "--labels", LABELS30, "--faces", "60", "--dims", "min_volume", "--no-hausdorff",
+    # 60 grains; EDT clumps of 3 spheres, each written to c.csv, c_2.csv, ... (--out numbering)
+    "clump": (["clump", SAMPLE, "--labels", LABELS60, "--method", "edt", "--spheres", "3", "--div", "20", "--no-quality", "--out", "c.csv",
+               "--json", "r.json"], "clumped", 60),
+    # 60 grains into one VTK file; the JSON lists each particle as written in the batch
+    "export": (["export", SAMPLE, "--labels", LABELS60, "--to", "vtk", "--density", "2650", "--units", "mm", "--out", "e.vtk", "--json",
+                "r.json"], "checked", 60),
+    # 24 grains: a faces level, the CSV, the charts and the distribution matching made from the rows
+    "fidelity": (["fidelity", SAMPLE, "--labels", LABELS24, "--faces", "60", "--dims", "min_volume", "--no-hausdorff",
                   "--match-distribution", "60", "--json", "r.json", "--csv", "r.csv", "--charts", "charts"],
-                 "swept", 30),
+                 "swept", 24),
 }
 
 
@@ -173,12 +175,12 @@ def test_torn_line():
         with open(os.path.join(d, name), "rb") as a, open(os.path.join(ref, name), "wb") as b:
             b.write(a.read())
     lines = ref_log.split(b"\n")
-    # the 30th record half written (no newline), then a line that is not JSON after 29 good ones
-    for tail in (lines[29][: len(lines[29]) // 2], b"{not json\n"):
+    # after 20 good records, the next one half written (no newline), or a line that is not JSON
+    for tail in (lines[20][: len(lines[20]) // 2], b"{not json\n"):
         with open(os.path.join(d, "r.jsonl"), "wb") as f:
-            f.write(b"\n".join(lines[:25]) + b"\n" + tail)
+            f.write(b"\n".join(lines[:20]) + b"\n" + tail)
         p = full_run(d, "--resume")
-        check("25 resumed" in p.stderr, f"expected 25 resumed records: {p.stderr[-1000:]}")
+        check("20 resumed" in p.stderr, f"expected 20 resumed records: {p.stderr[-1000:]}")
         same_dirs(ref, d)
     p = run_in(d, *COMMANDS[command()][0], "--resume", expect=1)
     check("--jsonl" in p.stderr, f"--resume without --jsonl: no hint at --jsonl: {p.stderr}")
