@@ -6,7 +6,7 @@
 /// are done. So a caller can write one row per item as it finishes (a JSONL log, a progress bar) and
 /// drop the item, the rows are the same, byte for byte, for every number of jobs, and at most 2·jobs
 /// items are alive at once (memory stays bounded however long the run). TBB's parallel_pipeline with a
-/// serial-in-order first and last stage (docs/analysis.md, "Runs over many particles").
+/// serial-in-order first and last stage (docs/cli.md, "Runs over many particles").
 
 #include <functional>
 #include <memory>
