@@ -7,6 +7,7 @@
 #include "commands.h"
 
 #include "grainshape/analysis/analyse_sample.h"
+#include "grainshape/analysis/ordered_parallel.h"
 #include "grainshape/clump/clump.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
@@ -22,6 +23,8 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
+#include <optional>
 
 #include <unistd.h>
 
@@ -75,12 +78,6 @@ bool looks_like_clump_csv(const std::string& path) {
     return fields == 4;
   }
   return false;
-}
-
-void report_error(const std::string& source, const std::string& message, Json& errors) {
-  const std::string text = with_source(source, message);
-  std::cerr << "grainshape: " << text << '\n';
-  errors.push_back(Json{{"source", source}, {"message", text}});
 }
 
 using Item = RunItem;
@@ -260,10 +257,9 @@ int run_export(const ExportCommandOptions& o) {
                               " --out CLUMP.csv`");
     return load_run_items(file, o.input); // meshes, images, tet meshes, point clouds
   };
-  // Each particle written alone into a scratch folder: the particles the writer refuses are found here,
-  // in parallel, and the batch below holds only the others. The row is what the writer reported.
+  // A particle written alone into a scratch folder: its check (the writer refuses it or not) and its row.
   const std::string scratch_name = o.out.empty() ? "particle" + target->suffix : fs::path(o.out).filename().string();
-  auto work = [&](Item& it) {
+  auto alone = [&](const Item& it) {
     Json row{{"source", it.source}, {"name", it.particle.name}, {"kind", it.is_clump ? "clump" : "mesh"}};
     std::error_code ec;
     const fs::path scratch = fs::temp_directory_path(ec) /
@@ -282,31 +278,42 @@ int run_export(const ExportCommandOptions& o) {
       row["error"] = with_source(it.source, (it.particle.name.empty() ? "" : it.particle.name + ": ") + e.what());
     }
     fs::remove_all(scratch, ec);
-    it.rows = {row};
+    return row;
+  };
+  // With --jsonl every particle is checked alone as it is read (in parallel), which is its logged row, so
+  // a resumed run skips it; the batch below then holds only the particles that passed. Without a log the
+  // batch is written at once and particles are checked alone (in parallel) only when it fails, to find the
+  // ones the writer refuses: the writer then runs once per particle, not twice.
+  const bool check_each = !o.run.jsonl_path.empty();
+  auto work = [&](Item& it) {
+    it.rows = {check_each ? alone(it) : Json{{"source", it.source}, {"name", it.particle.name}}};
+  };
+  std::vector<std::pair<std::size_t, Json>> ordered_errors; // (ordinal, error): written in input order
+  auto add_error = [&](std::size_t ordinal, const std::string& source, const std::string& message) {
+    ordered_errors.emplace_back(ordinal, Json{{"source", source}, {"message", message}});
+    failed = true;
   };
   std::vector<Item> items;
+  std::optional<ParticleRun> run;
   try {
-    ParticleRun run(o.run, o.files.size());
-    run.keep_geometry(true); // the batch file needs every particle that passed
-    run.run(o.files, load, work, [&](Item& it) {
+    run.emplace(o.run, o.files.size());
+    run->keep_geometry(true); // the batch file needs every particle that passed
+    run->run(o.files, load, work, [&](Item& it) {
       if (!it.source_error.empty()) {
-        errors.push_back(Json{{"source", it.source}, {"message", it.source_error}});
-        failed = true;
+        add_error(it.ordinal, it.source, it.source_error);
         ++unread;
         return;
       }
       const Json& row = it.rows.front();
       if (row.contains("error")) {
         const std::string message = row["error"].get<std::string>();
-        if (!it.restored) run.error(message);
-        errors.push_back(Json{{"source", it.source}, {"message", message}});
-        failed = true;
+        if (!it.restored) run->error(message);
+        add_error(it.ordinal, it.source, message);
         ++refused;
         return;
       }
       items.push_back(std::move(it));
     });
-    run.finish("checked", items.size() + refused, refused, unread);
   } catch (const IOError& e) {
     std::cerr << "grainshape: " << e.what() << '\n';
     return exit_input;
@@ -331,13 +338,44 @@ int run_export(const ExportCommandOptions& o) {
   Json warnings = Json::array();
   for (auto& [path, group] : groups) {
     ExportReport report;
-    const std::vector<const Item*>& kept = group;
+    std::vector<const Item*> kept = group;
     try {
       report = write_items(*target, kept, path, eo, to);
-    } catch (const std::exception& e) {
-      report_error(path, e.what(), errors); // each particle alone was fine: the batch itself failed (e.g. the output)
-      failed = true;
-      continue;
+    } catch (const std::exception& batch_error) {
+      std::vector<const Item*> good;
+      if (!check_each) { // find the particles the writer refuses: each alone, in parallel
+        std::vector<Json> rows(group.size());
+        std::size_t next = 0;
+        run_in_order<std::size_t>(
+            o.run.jobs, [&]() -> std::optional<std::size_t> { return next < group.size() ? std::optional(next++) : std::nullopt; },
+            [&](std::size_t& i) { rows[i] = alone(*group[i]); }, [](std::size_t&&) {});
+        for (std::size_t i = 0; i < group.size(); ++i) {
+          if (rows[i].contains("error")) {
+            const std::string message = rows[i]["error"].get<std::string>();
+            run->error(message);
+            add_error(group[i]->ordinal, group[i]->source, message);
+            ++refused;
+          } else {
+            good.push_back(group[i]);
+          }
+        }
+      }
+      if (check_each || good.size() == group.size()) { // each alone is fine: the batch itself failed (e.g. the output)
+        run->progress().clear();
+        std::cerr << "grainshape: " << with_source(path, batch_error.what()) << '\n';
+        add_error(std::numeric_limits<std::size_t>::max(), path, with_source(path, batch_error.what()));
+        continue;
+      }
+      kept = good;
+      if (kept.empty()) continue;
+      try {
+        report = write_items(*target, kept, path, eo, to);
+      } catch (const std::exception& e) {
+        run->progress().clear();
+        std::cerr << "grainshape: " << with_source(path, e.what()) << '\n';
+        add_error(std::numeric_limits<std::size_t>::max(), path, with_source(path, e.what()));
+        continue;
+      }
     }
     for (std::size_t i = 0; i < report.particles.size() && i < kept.size(); ++i) {
       const ExportedParticle& p = report.particles[i];
@@ -356,6 +394,10 @@ int run_export(const ExportCommandOptions& o) {
     }
   }
 
+  run->finish("exported", items.size() + refused, refused, unread);
+  std::stable_sort(ordered_errors.begin(), ordered_errors.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [ordinal, e] : ordered_errors) errors.push_back(std::move(e));
   if (!o.json_path.empty()) {
     Json j;
     j["grainshape_version"] = version();

@@ -35,7 +35,7 @@ COMMANDS = {
                "--json", "r.json"], "clumped", 60),
     # 60 grains into one VTK file; the JSON lists each particle as written in the batch
     "export": (["export", SAMPLE, "--labels", LABELS60, "--to", "vtk", "--density", "2650", "--units", "mm", "--out", "e.vtk", "--json",
-                "r.json"], "checked", 60),
+                "r.json"], "exported", 60),
     # 24 grains: a faces level, the CSV, the charts and the distribution matching made from the rows
     "fidelity": (["fidelity", SAMPLE, "--labels", LABELS24, "--faces", "60", "--dims", "min_volume", "--no-hausdorff",
                   "--match-distribution", "60", "--json", "r.json", "--csv", "r.csv", "--charts", "charts"],
@@ -131,6 +131,9 @@ def test_jobs_identical():
           f"--verbose: not a line per particle: {v.stderr[-1000:]}")
     q = run_in(os.path.join(WORK, "q"), *args, "--quiet")
     check(q.stderr == "", f"--quiet printed: {q.stderr[-1000:]}")
+    # without --jsonl (export: the batch at once, no particle written alone) the same files
+    os.remove(os.path.join(WORK, "j1", "r.jsonl"))
+    same_dirs(os.path.join(WORK, "j1"), os.path.join(WORK, "q"))
 
 
 def test_kill_and_resume():
@@ -212,6 +215,9 @@ def test_bad_input():
         check(len(rows) > 0, "the good cubes are written")
     else:
         check(len(doc["particles"]) == 24 and sum("error" in r for r in doc["particles"]) == 16, "fidelity rows")
+    # without --jsonl the same report (export: the batch fails, then each particle is written alone)
+    run_in(os.path.join(d, "nolog"), *[a if a != "r.json" else "r2.json" for a in args], expect=2)
+    check(json.load(open(os.path.join(d, "nolog", "r2.json"))) == doc, "the report differs without --jsonl")
     first = open(os.path.join(d, "r.jsonl")).read()
     check(len(first.splitlines()) == 24, "one record per input or particle")
     before = {name: open(os.path.join(d, name), "rb").read() for name in files_of(d)}
