@@ -246,6 +246,15 @@ def test_report_clumps():
     p = run("report", os.path.join(d, "r.json"), os.path.join(d, "c2.json"), "--out", out + "2", "--no-png", expect=0)
     check("1 with a clump" in p.stderr, f"{p.stderr}")
     run("report", os.path.join(d, "c.jsonl"), "--out", out + "3", expect=2)  # clumps alone: nothing to report
+    # a particle's own "clump" entry (merged by a script) is drawn too, and wins over clump results
+    doc = json.load(open(os.path.join(d, "r.json")))
+    own = [[0.5, 0.5, 0.5, 0.1], [0.6, 0.5, 0.5, 0.1]]
+    doc["particles"][1]["clump"] = {"xyzr": own}
+    with open(os.path.join(d, "merged.json"), "w") as f:
+        json.dump(doc, f)
+    run("report", os.path.join(d, "merged.json"), os.path.join(d, "c.jsonl"), "--out", out + "4", "--no-png", expect=0)
+    html = open(os.path.join(out + "4", "index.html")).read()
+    check("&quot;clump&quot;:[[0.5,0.5,0.5,0.1],[0.6,0.5,0.5,0.1]]" in html, "the particle's own clump is not drawn")
 
 
 if __name__ == "__main__":
