@@ -119,16 +119,17 @@ void Progress::tick(const std::string& source, std::size_t n) {
   done_ += n;
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (done_ < total_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  const std::size_t total = total_.load(), done = done_.load();
+  if (done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
   last_draw_ = now;
   const double t = elapsed();
-  const double rate = t > 0 ? static_cast<double>(done_) / t : 0;
-  const double eta = rate > 0 && total_ > done_ ? static_cast<double>(total_ - done_) / rate : 0;
+  const double rate = t > 0 ? static_cast<double>(done) / t : 0;
+  const double eta = rate > 0 && total > done ? static_cast<double>(total - done) / rate : 0;
   const int width = 24;
-  const int filled = total_ ? static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(total_)) : 0;
+  const int filled = total ? static_cast<int>(width * static_cast<double>(done) / static_cast<double>(total)) : 0;
   std::ostringstream line;
   line << "\r[" << std::string(static_cast<std::size_t>(std::min(filled, width)), '#')
-       << std::string(static_cast<std::size_t>(width - std::min(filled, width)), '.') << "] " << done_ << '/' << total_
+       << std::string(static_cast<std::size_t>(width - std::min(filled, width)), '.') << "] " << done << '/' << total
        << "  " << static_cast<int>(rate * 10 + 0.5) / 10.0 << "/s  " << clock_text(t) << " ETA " << clock_text(eta)
        << "  " << std::filesystem::path(source).filename().string() << "\x1b[K";
   std::cerr << line.str() << std::flush;

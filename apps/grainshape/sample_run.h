@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -64,7 +65,8 @@ public:
 private:
   bool enabled_;
   bool shown_ = false;
-  std::size_t total_ = 0, done_ = 0;
+  /// Counted by the pipeline's input stage (totals, restored particles) and output stage (two threads).
+  std::atomic<std::size_t> total_{0}, done_{0};
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
