@@ -13,10 +13,10 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
-#include <filesystem>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -39,9 +39,11 @@ std::string numbered_path(const std::string& path, std::size_t k) {
 } // namespace
 
 CLI::App* add_clump_command(CLI::App& app, ClumpCommandOptions& o) {
-  CLI::App* c = app.add_subcommand("clump", "Build a multi-sphere clump of every particle and report its quality as JSON");
+  CLI::App* c =
+      app.add_subcommand("clump", "Build a multi-sphere clump of every particle and report its quality as JSON");
   c->add_option("files", o.files,
-                "Mesh files, labelled images, tetrahedral meshes or point clouds (every particle is clumped)")->required();
+                "Mesh files, labelled images, tetrahedral meshes or point clouds (every particle is clumped)")
+      ->required();
   c->add_option("--method", o.method, "favier, fm (Ferellec-McDowell), edt (Euclidean distance transform), optimised (default)");
   c->add_option("--spheres", o.spheres, "Number of spheres (fm: upper limit, 0 = none; default 10)");
   c->add_option("--distance", o.distance, "favier: sphere radius from the min (default), mean or max vertex distance");
@@ -106,7 +108,9 @@ int run_clump(const ClumpCommandOptions& o) {
   }
   ClumpGeneratorOptions go;
   go.favier.spheres = o.spheres;
-  go.favier.distance = o.distance == "min" ? FavierDistance::Min : o.distance == "mean" ? FavierDistance::Mean : FavierDistance::Max;
+  go.favier.distance = o.distance == "min"    ? FavierDistance::Min
+                       : o.distance == "mean" ? FavierDistance::Mean
+                                              : FavierDistance::Max;
   go.ferellec_mcdowell.dmin = o.dmin;
   go.ferellec_mcdowell.rmin = o.rmin;
   go.ferellec_mcdowell.rstep = o.rstep;
@@ -167,8 +171,10 @@ int run_clump(const ClumpCommandOptions& o) {
         c["particle_dimensions"] = vec(q.particle_dimensions);
         c["clump_dimensions"] = vec(q.clump_dimensions);
         auto form = [](const AngelidakisIndices& f) {
-          return Json{{"flatness", json_number(f.flatness)}, {"elongation", json_number(f.elongation)},
-                      {"compactness", json_number(f.compactness)}, {"class", to_string(f.shape_class)}};
+          return Json{{"flatness", json_number(f.flatness)},
+                      {"elongation", json_number(f.elongation)},
+                      {"compactness", json_number(f.compactness)},
+                      {"class", to_string(f.shape_class)}};
         };
         c["particle_form"] = form(q.particle_form);
         c["clump_form"] = form(q.clump_form);
@@ -199,27 +205,30 @@ int run_clump(const ClumpCommandOptions& o) {
   std::size_t failed = 0, unread = 0;
   try {
     ParticleRun run(o.run, o.files.size());
-    run.run(o.files, [&](const std::string& path) { return load_run_items(path, o.input); }, work, [&](RunItem& it) {
-      if (!it.source_error.empty()) {
-        errors.push_back(Json{{"source", it.source}, {"message", it.source_error}});
-        ++unread;
-        return;
-      }
-      for (Json& row : it.rows) {
-        if (row.contains("error")) {
-          ++failed;
-          if (!it.restored) run.error(row["error"].get<std::string>());
-          errors.push_back(Json{{"source", it.source}, {"message", row["error"]}});
-        } else if (it.line && !it.restored) {
-          const Json& c = row["clump"];
-          run.progress().clear();
-          std::fprintf(stderr, "%s%s%s: %s clump, %lld spheres, volume %.6g\n", it.source.c_str(), it.count > 1 ? " " : "",
-                       it.count > 1 ? it.particle.name.c_str() : "", c.value("method", "").c_str(),
-                       c.value("spheres", 0LL), c["volume"].is_number() ? c["volume"].get<double>() : std::nan(""));
-        }
-        particles.push_back(std::move(row));
-      }
-    });
+    run.run(
+        o.files, [&](const std::string& path) { return load_run_items(path, o.input); }, work,
+        [&](RunItem& it) {
+          if (!it.source_error.empty()) {
+            errors.push_back(Json{{"source", it.source}, {"message", it.source_error}});
+            ++unread;
+            return;
+          }
+          for (Json& row : it.rows) {
+            if (row.contains("error")) {
+              ++failed;
+              if (!it.restored) run.error(row["error"].get<std::string>());
+              errors.push_back(Json{{"source", it.source}, {"message", row["error"]}});
+            } else if (it.line && !it.restored) {
+              const Json& c = row["clump"];
+              run.progress().clear();
+              std::fprintf(stderr, "%s%s%s: %s clump, %lld spheres, volume %.6g\n", it.source.c_str(),
+                           it.count > 1 ? " " : "", it.count > 1 ? it.particle.name.c_str() : "",
+                           c.value("method", "").c_str(), c.value("spheres", 0LL),
+                           c["volume"].is_number() ? c["volume"].get<double>() : std::nan(""));
+            }
+            particles.push_back(std::move(row));
+          }
+        });
     run.finish("clumped", particles.size(), failed, unread);
   } catch (const IOError& e) {
     report_error(e.what());

@@ -347,7 +347,8 @@ int run_export(const ExportCommandOptions& o) {
         std::vector<Json> rows(group.size());
         std::size_t next = 0;
         run_in_order<std::size_t>(
-            o.run.jobs, [&]() -> std::optional<std::size_t> { return next < group.size() ? std::optional(next++) : std::nullopt; },
+            o.run.jobs,
+            [&]() -> std::optional<std::size_t> { return next < group.size() ? std::optional(next++) : std::nullopt; },
             [&](std::size_t& i) { rows[i] = alone(*group[i]); }, [](std::size_t&&) {});
         for (std::size_t i = 0; i < group.size(); ++i) {
           if (rows[i].contains("error")) {

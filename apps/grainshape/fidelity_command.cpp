@@ -110,11 +110,13 @@ std::string csv_rows(const ParticleResult& r, const std::vector<std::string>& na
   for (const Json& l : r.row["levels"]) {
     const bool faces = l.value("kind", "") == to_string(FidelityLevel::Kind::Faces);
     const bool ok = !l.contains("error");
-    csv << csv_field(r.file) << ',' << csv_field(r.name) << ',' << l.value("kind", "") << ',' << csv_field(l.value("method", ""))
-        << ',' << l["target"].dump() << ',' << l["count"].dump() << ',' << (faces ? g17(json_value(l["hausdorff"])) : "")
-        << ',' << (faces ? g17(json_value(l["volume_change"])) : "") << ',' << csv_field(l.value("error", ""));
+    csv << csv_field(r.file) << ',' << csv_field(r.name) << ',' << l.value("kind", "") << ','
+        << csv_field(l.value("method", "")) << ',' << l["target"].dump() << ',' << l["count"].dump() << ','
+        << (faces ? g17(json_value(l["hausdorff"])) : "") << ',' << (faces ? g17(json_value(l["volume_change"])) : "")
+        << ',' << csv_field(l.value("error", ""));
     for (const std::string& n : names) csv << ',' << (ok ? g17(level_value(l, n)) : "");
-    for (const std::string& n : names) csv << ',' << (ok && l.contains("errors") && l["errors"].contains(n) ? g17(json_value(l["errors"][n])) : "");
+    for (const std::string& n : names)
+      csv << ',' << (ok && l.contains("errors") && l["errors"].contains(n) ? g17(json_value(l["errors"][n])) : "");
     csv << '\n';
   }
   return csv.str();
@@ -138,7 +140,8 @@ void write_charts(const std::vector<ParticleResult>& results, const std::vector<
       s.reference = level_value(levels.front(), metric);
       s.has_reference = true;
       for (const Json& l : levels) {
-        if (l.value("kind", "") != to_string(kind) || (kind == FidelityLevel::Kind::Spheres && l.value("method", "") != method))
+        if (l.value("kind", "") != to_string(kind) ||
+            (kind == FidelityLevel::Kind::Spheres && l.value("method", "") != method))
           continue;
         s.x.push_back(l["count"].get<double>());
         s.y.push_back(level_value(l, metric));
@@ -344,47 +347,50 @@ int run_fidelity(const FidelityCommandOptions& o) {
   std::size_t failures = 0, unread = 0;
   try {
     ParticleRun run(o.run, o.files.size());
-    run.run(o.files, [&](const std::string& path) { return load_run_items(path, o.input); }, work, [&](RunItem& it) {
-      if (!it.source_error.empty()) {
-        failed = true;
-        ++unread;
-        doc["particles"].push_back({{"file", it.source}, {"error", it.source_error}});
-        return;
-      }
-      const Json& pj = it.rows.front();
-      ParticleResult r;
-      r.file = it.source;
-      r.name = pj.value("particle", "");
-      const std::string file_stem = std::filesystem::path(it.source).stem().string();
-      r.stem = safe(it.count > 1 ? file_stem + "_" + std::to_string(it.index) : file_stem);
-      r.row = pj;
-      r.ok = !pj.contains("error") && pj.contains("levels");
-      if (!r.ok) {
-        failed = true;
-        ++failures;
-        if (!it.restored) run.error(pj.value("error", ""));
-      } else {
-        csv << csv_rows(r, names);
-        if (o.select) {
-          const Json& sel = pj["selection"];
-          if (sel["faces"].value("found", false)) selected_faces.push_back(sel["faces"]["count"].get<long>());
-          if (select_spheres_too)
-            for (ClumpMethod m : methods) {
-              const Json& mj = sel["spheres"][to_string(m)];
-              if (mj.value("found", false)) selected_spheres[m].push_back(mj["count"].get<long>());
+    run.run(
+        o.files, [&](const std::string& path) { return load_run_items(path, o.input); }, work,
+        [&](RunItem& it) {
+          if (!it.source_error.empty()) {
+            failed = true;
+            ++unread;
+            doc["particles"].push_back({{"file", it.source}, {"error", it.source_error}});
+            return;
+          }
+          const Json& pj = it.rows.front();
+          ParticleResult r;
+          r.file = it.source;
+          r.name = pj.value("particle", "");
+          const std::string file_stem = std::filesystem::path(it.source).stem().string();
+          r.stem = safe(it.count > 1 ? file_stem + "_" + std::to_string(it.index) : file_stem);
+          r.row = pj;
+          r.ok = !pj.contains("error") && pj.contains("levels");
+          if (!r.ok) {
+            failed = true;
+            ++failures;
+            if (!it.restored) run.error(pj.value("error", ""));
+          } else {
+            csv << csv_rows(r, names);
+            if (o.select) {
+              const Json& sel = pj["selection"];
+              if (sel["faces"].value("found", false)) selected_faces.push_back(sel["faces"]["count"].get<long>());
+              if (select_spheres_too)
+                for (ClumpMethod m : methods) {
+                  const Json& mj = sel["spheres"][to_string(m)];
+                  if (mj.value("found", false)) selected_spheres[m].push_back(mj["count"].get<long>());
+                }
             }
-        }
-        if (it.line && !it.restored) {
-          std::size_t failed_levels = 0;
-          for (const Json& l : pj["levels"]) failed_levels += l.contains("error") ? 1 : 0;
-          run.progress().clear();
-          std::fprintf(stderr, "%s: %s: %zu levels%s\n", it.source.c_str(), r.name.c_str(), pj["levels"].size(),
-                       failed_levels ? (", " + std::to_string(failed_levels) + " failed (see the JSON)").c_str() : "");
-        }
-      }
-      doc["particles"].push_back(pj);
-      results.push_back(std::move(r));
-    });
+            if (it.line && !it.restored) {
+              std::size_t failed_levels = 0;
+              for (const Json& l : pj["levels"]) failed_levels += l.contains("error") ? 1 : 0;
+              run.progress().clear();
+              std::fprintf(stderr, "%s: %s: %zu levels%s\n", it.source.c_str(), r.name.c_str(), pj["levels"].size(),
+                           failed_levels ? (", " + std::to_string(failed_levels) + " failed (see the JSON)").c_str()
+                                         : "");
+            }
+          }
+          doc["particles"].push_back(pj);
+          results.push_back(std::move(r));
+        });
     run.finish("swept", results.size(), failures, unread);
   } catch (const IOError& e) {
     std::cerr << "grainshape: " << e.what() << '\n';
@@ -486,8 +492,9 @@ int run_fidelity(const FidelityCommandOptions& o) {
       dj["selected_counts"] = m.selected_counts;
       if (!o.match_csv.empty()) write_file(o.match_csv, mcsv.str());
       if (!o.run.quiet)
-        std::fprintf(stderr, "shape distribution at %ld faces: total variation %.3f -> %.3f, EMD %.4f -> %.4f\n", o.match_level,
-                   m.before.total_variation, m.after.total_variation, m.before.earth_movers, m.after.earth_movers);
+        std::fprintf(stderr, "shape distribution at %ld faces: total variation %.3f -> %.3f, EMD %.4f -> %.4f\n",
+                     o.match_level, m.before.total_variation, m.after.total_variation, m.before.earth_movers,
+                     m.after.earth_movers);
     } catch (const std::exception& e) {
       failed = true;
       std::cerr << "grainshape: --match-distribution: " << e.what() << '\n';

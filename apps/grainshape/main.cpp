@@ -117,12 +117,14 @@ int run(int argc, char** argv) {
   ReportOptions report;
   CLI::App* report_cmd = app.add_subcommand(
       "report", "Sample statistics, class counts, grading curve and charts of characterise results (JSON or JSONL)");
-  report_cmd->add_option("results", report.inputs,
-                         "characterise --json reports or --jsonl logs (each file is a series), and clump --json/--jsonl "
-                         "results (each clump drawn with its particle)")
+  report_cmd
+      ->add_option("results", report.inputs,
+                   "characterise --json reports or --jsonl logs (each file is a series), and clump --json/--jsonl "
+                   "results (each clump drawn with its particle)")
       ->required();
-  report_cmd->add_option("--out", report.out_dir,
-                         "Folder to write (created): summary.json, summary.csv, SVG charts and their PNG copies, index.html")
+  report_cmd
+      ->add_option("--out", report.out_dir,
+                   "Folder to write (created): summary.json, summary.csv, SVG charts and their PNG copies, index.html")
       ->required();
   report_cmd->add_option("--dims", report.dims,
                          "Dimension source of the sizes and charts (default: the first in each file, e.g. min_volume)");

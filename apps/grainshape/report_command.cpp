@@ -171,8 +171,8 @@ std::size_t png_copies(const std::filesystem::path& dir, const std::vector<std::
     argv.push_back(nullptr);
     pid_t pid = 0;
     int status = 0;
-    if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0 || waitpid(pid, &status, 0) != pid ||
-        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
+        waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
       std::cerr << "grainshape: " << png << ": rsvg-convert failed\n";
@@ -442,9 +442,9 @@ int run_report(const ReportOptions& o) {
     files.emplace_back(std::string(box_names[k]) + "_by_zingg.svg",
                        box_plot_svg(by_zingg[k], std::string(box_titles[k]) + " per Zingg class", box_names[k], 0, 1));
   for (int k = 0; k < 3; ++k)
-    files.emplace_back(std::string(box_names[k]) + "_by_angelidakis.svg",
-                       box_plot_svg(by_angelidakis[k], std::string(box_titles[k]) + " per Angelidakis class",
-                                    box_names[k], 0, 1));
+    files.emplace_back(
+        std::string(box_names[k]) + "_by_angelidakis.svg",
+        box_plot_svg(by_angelidakis[k], std::string(box_titles[k]) + " per Angelidakis class", box_names[k], 0, 1));
   // The HTML page: the charts inline, the particle table, the 3-D view (report_html.h).
   std::vector<ReportParticle> rows;
   std::size_t with_clump = 0;

@@ -169,8 +169,9 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
        ".charts svg{width:380px;height:auto;border:1px solid #eee} #viewer{display:flex;gap:16px;align-items:flex-start}\n"
        "#view{width:520px;height:420px;border:1px solid #ccc} .scroll{max-height:420px;overflow:auto}\n"
        "</style></head>\n<body>\n<h1>grainshape report</h1>\n";
-  h << "<p>grainshape " << escape(summary.value("grainshape_version", "")) << "; dimension source of sizes and charts: <code>"
-    << escape(src) << "</code>. Files beside this page: summary.json, summary.csv, the charts as SVG (and PNG for documents).</p>\n";
+  h << "<p>grainshape " << escape(summary.value("grainshape_version", ""))
+    << "; dimension source of sizes and charts: <code>" << escape(src)
+    << "</code>. Files beside this page: summary.json, summary.csv, the charts as SVG (and PNG for documents).</p>\n";
   // Summary: per series, a few headline statistics, the classes and the grading values.
   h << "<h2>Summary</h2>\n<table><thead><tr><th>series</th><th>particles</th><th>errors</th>";
   const char* headline[] = {"d_eq", "sphericity_wadell", "convexity", "roundness.wadell", "roundness.angularity_kong_fonseca"};
@@ -205,11 +206,21 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
        "<table id=\"particles\"><thead><tr>";
   const std::string f = "/form/" + src;
   const std::vector<std::pair<std::string, std::string>> columns = {
-      {"series", ""}, {"source", "/source"}, {"name", "/name"}, {"volume", "/volume"},
-      {"sphericity", "/sphericity_wadell"}, {"convexity", "/convexity"}, {"S", f + "/dimensions/0"},
-      {"I", f + "/dimensions/1"}, {"L", f + "/dimensions/2"}, {"Zingg", f + "/zingg/class"},
-      {"Angelidakis", f + "/angelidakis/class"}, {"Sneed & Folk", f + "/sneed_folk_class"},
-      {"roundness", "/roundness/wadell"}, {"angularity", "/roundness/angularity_kong_fonseca"}, {"clump", ""}};
+      {"series", ""},
+      {"source", "/source"},
+      {"name", "/name"},
+      {"volume", "/volume"},
+      {"sphericity", "/sphericity_wadell"},
+      {"convexity", "/convexity"},
+      {"S", f + "/dimensions/0"},
+      {"I", f + "/dimensions/1"},
+      {"L", f + "/dimensions/2"},
+      {"Zingg", f + "/zingg/class"},
+      {"Angelidakis", f + "/angelidakis/class"},
+      {"Sneed & Folk", f + "/sneed_folk_class"},
+      {"roundness", "/roundness/wadell"},
+      {"angularity", "/roundness/angularity_kong_fonseca"},
+      {"clump", ""}};
   for (const auto& c : columns) h << "<th>" << escape(c.first) << "</th>";
   h << "</tr></thead><tbody>\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
@@ -234,9 +245,9 @@ std::string report_html(const Json& summary, const std::vector<ReportParticle>& 
       << "\">";
     for (const auto& c : columns) {
       if (c.first == "clump")
-        h << "<td>" << (particles[i].clump ? std::to_string(particles[i].clump->size()) + " spheres" : std::string()) << "</td>";
-      else
-        h << "<td>" << (c.second.empty() ? escape(particles[i].series) : cell(at(p, c.second))) << "</td>";
+        h << "<td>" << (particles[i].clump ? std::to_string(particles[i].clump->size()) + " spheres" : std::string())
+          << "</td>";
+      else h << "<td>" << (c.second.empty() ? escape(particles[i].series) : cell(at(p, c.second))) << "</td>";
     }
     h << "</tr>\n";
   }

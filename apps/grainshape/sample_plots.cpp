@@ -278,12 +278,12 @@ std::string box_plot_svg(const std::vector<ClassSeries>& series, const std::stri
             << "\"/>\n";
     }
     s << "<text x=\"" << f1(L + cw * (static_cast<double>(c) + 0.5)) << "\" y=\"" << f1(T + PH + 18)
-      << "\" text-anchor=\"middle\">" << escape(classes[c]) << "</text><text x=\"" << f1(L + cw * (static_cast<double>(c) + 0.5))
-      << "\" y=\"" << f1(T + PH + 34) << "\" text-anchor=\"middle\" fill=\"#666\" font-size=\"11\">n = " << total
-      << "</text>\n";
+      << "\" text-anchor=\"middle\">" << escape(classes[c]) << "</text><text x=\""
+      << f1(L + cw * (static_cast<double>(c) + 0.5)) << "\" y=\"" << f1(T + PH + 34)
+      << "\" text-anchor=\"middle\" fill=\"#666\" font-size=\"11\">n = " << total << "</text>\n";
   }
-  s << "<text transform=\"translate(" << f1(L - 48) << ' ' << f1(T + PH / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
-    << escape(y_label) << "</text>\n";
+  s << "<text transform=\"translate(" << f1(L - 48) << ' ' << f1(T + PH / 2)
+    << ") rotate(-90)\" text-anchor=\"middle\">" << escape(y_label) << "</text>\n";
   std::vector<PointSeries> legend_series;
   for (const ClassSeries& c : series) {
     PointSeries p{c.label, {}, {}};

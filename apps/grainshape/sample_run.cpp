@@ -142,8 +142,9 @@ void Progress::clear() {
 }
 
 void add_run_options(CLI::App* cmd, RunOptions& o) {
-  cmd->add_option("--jobs,-j", o.jobs,
-                  "Particles processed in parallel (default 0 = every core; 1 = serial); output identical for any value")
+  cmd->add_option(
+         "--jobs,-j", o.jobs,
+         "Particles processed in parallel (default 0 = every core; 1 = serial); output identical for any value")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--jsonl", o.jsonl_path,
                   "Append one JSON object per particle to this file as each finishes (in input order), with its key");
@@ -183,8 +184,8 @@ void ParticleRun::run(const std::vector<std::string>& files, const RunLoader& lo
   auto restore = [&](RunItem& it) {
     if (!log_) return;
     const Json& k = it.key;
-    if (const auto* records = log_->done(JsonlLog::key_string(k.value("source", std::string()), k.value("name", std::string()),
-                                                              k.value("hash", std::string())))) {
+    if (const auto* records = log_->done(JsonlLog::key_string(
+            k.value("source", std::string()), k.value("name", std::string()), k.value("hash", std::string())))) {
       it.rows = *records;
       it.restored = true;
       if (!keep_geometry_) {
@@ -262,8 +263,8 @@ void ParticleRun::finish(const char* verb, std::size_t particles, std::size_t fa
   progress_.clear();
   if (options_.quiet || !suppressed_) return;
   std::ostringstream s;
-  s << "grainshape: " << verb << ' ' << particles << (particles == 1 ? " particle" : " particles") << " from " << inputs_
-    << (inputs_ == 1 ? " input" : " inputs") << " in " << number(progress_.elapsed()) << " s";
+  s << "grainshape: " << verb << ' ' << particles << (particles == 1 ? " particle" : " particles") << " from "
+    << inputs_ << (inputs_ == 1 ? " input" : " inputs") << " in " << number(progress_.elapsed()) << " s";
   if (log_ && log_->resumed() > 0) s << " (" << log_->resumed() << " resumed from " << options_.jsonl_path << ")";
   s << ": " << (particles - failed) << " ok, " << failed << " failed";
   if (unread > 0) s << "; " << unread << (unread == 1 ? " input" : " inputs") << " could not be read";

@@ -87,20 +87,20 @@ void add_run_options(CLI::App* cmd, RunOptions& options);
 /// not be read. The command's `work` fills `rows` (one JSON object per particle, written to the JSONL
 /// log as one record); restored items come with the rows an earlier run logged.
 struct RunItem {
-  std::size_t ordinal = 0;   ///< 0-based over the run: inputs in order, particles in order
+  std::size_t ordinal = 0;         ///< 0-based over the run: inputs in order, particles in order
   std::size_t particle_number = 0; ///< 0-based among the run's particles (unreadable inputs not counted)
-  std::string source;        ///< the input path
-  std::size_t index = 0;     ///< the particle's index in its input
-  std::size_t count = 1;     ///< particles in that input
-  Particle particle;         ///< its mesh is released after `work`
-  bool is_clump = false;     ///< a clump file (export): `clump` instead of `particle`
+  std::string source;              ///< the input path
+  std::size_t index = 0;           ///< the particle's index in its input
+  std::size_t count = 1;           ///< particles in that input
+  Particle particle;               ///< its mesh is released after `work`
+  bool is_clump = false;           ///< a clump file (export): `clump` instead of `particle`
   Clump clump;
-  nlohmann::ordered_json info;      ///< provenance of image/tet-mesh/point-cloud particles (null for meshes)
-  std::string info_key;             ///< "image", "tet_mesh", "point_cloud"; empty for meshes
-  nlohmann::ordered_json key;       ///< {"source", "name", "hash"}
-  std::string source_error;         ///< the input could not be read: no particle, no work
-  bool restored = false;            ///< rows come from the JSONL log of an earlier run
-  bool line = true;                 ///< print its per-particle line (ParticleRun decides per input)
+  nlohmann::ordered_json info; ///< provenance of image/tet-mesh/point-cloud particles (null for meshes)
+  std::string info_key;        ///< "image", "tet_mesh", "point_cloud"; empty for meshes
+  nlohmann::ordered_json key;  ///< {"source", "name", "hash"}
+  std::string source_error;    ///< the input could not be read: no particle, no work
+  bool restored = false;       ///< rows come from the JSONL log of an earlier run
+  bool line = true;            ///< print its per-particle line (ParticleRun decides per input)
   std::vector<nlohmann::ordered_json> rows;
 };
 

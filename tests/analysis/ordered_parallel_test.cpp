@@ -60,7 +60,8 @@ std::vector<std::pair<std::size_t, double>> run(int jobs, std::size_t n, std::si
 
 } // namespace
 
-TEST_CASE("run_in_order delivers every item once, in order, the same for every number of jobs", "[analysis][ordered_parallel]") {
+TEST_CASE("run_in_order delivers every item once, in order, the same for every number of jobs",
+          "[analysis][ordered_parallel]") {
   const std::size_t n = 200;
   const auto serial = run(1, n);
   REQUIRE(serial.size() == n);

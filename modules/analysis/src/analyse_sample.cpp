@@ -30,10 +30,8 @@ void analyse_sample(std::vector<Particle>& particles, const ParticleAnalysisOpti
       [&](Item& item) {
         // One particle's results; its mesh is released once it has been analysed.
         Particle& p = particles[item.index];
-        if (options.repair)
-          item.results = analyse_repaired(p, analysis, options.repair_options);
-        else
-          item.results.push_back(analyse_particle(p, analysis));
+        if (options.repair) item.results = analyse_repaired(p, analysis, options.repair_options);
+        else item.results.push_back(analyse_particle(p, analysis));
         p.mesh = Mesh{};
       },
       [&](Item&& item) { deliver(item.index, std::move(item.results)); });

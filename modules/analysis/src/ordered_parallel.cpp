@@ -34,29 +34,25 @@ void run_in_order_erased(int jobs, const std::function<void*()>& next, const std
     // At most 2·jobs items in flight: a result waits for a slow predecessor without piling up.
     tbb::parallel_pipeline(
         static_cast<std::size_t>(std::max(2, 2 * jobs)),
-        tbb::make_filter<void, void*>(tbb::filter_mode::serial_in_order,
-                                      [&](tbb::flow_control& fc) -> void* {
-                                        void* item = next();
-                                        if (!item) {
-                                          fc.stop();
-                                          return nullptr;
-                                        }
-                                        const std::lock_guard<std::mutex> lock(mutex);
-                                        live.insert(item);
-                                        return item;
-                                      }) &
-            tbb::make_filter<void*, void*>(tbb::filter_mode::parallel,
-                                           [&](void* item) {
-                                             work(item);
-                                             return item;
-                                           }) &
-            tbb::make_filter<void*, void>(tbb::filter_mode::serial_in_order, [&](void* item) {
-              {
-                const std::lock_guard<std::mutex> lock(mutex);
-                live.erase(item);
-              }
-              deliver(item); // owns the item from here
-            }));
+        tbb::make_filter<void, void*>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& fc) -> void* {
+          void* item = next();
+          if (!item) {
+            fc.stop();
+            return nullptr;
+          }
+          const std::lock_guard<std::mutex> lock(mutex);
+          live.insert(item);
+          return item;
+        }) & tbb::make_filter<void*, void*>(tbb::filter_mode::parallel, [&](void* item) {
+          work(item);
+          return item;
+        }) & tbb::make_filter<void*, void>(tbb::filter_mode::serial_in_order, [&](void* item) {
+          {
+            const std::lock_guard<std::mutex> lock(mutex);
+            live.erase(item);
+          }
+          deliver(item); // owns the item from here
+        }));
   };
   tbb::task_arena arena(jobs);
   try {
