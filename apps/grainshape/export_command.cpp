@@ -6,6 +6,8 @@
 
 #include "commands.h"
 
+#include "grainshape/analysis/analyse_sample.h"
+#include "grainshape/analysis/ordered_parallel.h"
 #include "grainshape/clump/clump.h"
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/io.h"
@@ -21,6 +23,8 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
+#include <optional>
 
 #include <unistd.h>
 
@@ -36,15 +40,6 @@ Json mat(const Eigen::Matrix3d& m) {
   for (int i = 0; i < 3; ++i) rows.push_back(vec(m.row(i).transpose()));
   return rows;
 }
-
-/// One particle or clump of the batch, with where it came from.
-struct Item {
-  std::string source;
-  std::string name;
-  bool is_clump = false;
-  Particle particle;
-  Clump clump;
-};
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -85,11 +80,7 @@ bool looks_like_clump_csv(const std::string& path) {
   return false;
 }
 
-void report_error(const std::string& source, const std::string& message, Json& errors) {
-  const std::string text = with_source(source, message);
-  std::cerr << "grainshape: " << text << '\n';
-  errors.push_back(Json{{"source", source}, {"message", text}});
-}
+using Item = RunItem;
 
 /// Write items (all of one kind) with the target's writer (targets.h).
 ExportReport write_items(const ExportTarget& target, const std::vector<const Item*>& items, const std::string& path,
@@ -103,6 +94,29 @@ ExportReport write_items(const ExportTarget& target, const std::vector<const Ite
       ps.push_back(it->particle);
   }
   return write_export(target.name, ps, cs, path, eo, to);
+}
+
+/// The key of a clump file: its source and a hash of its spheres (centres, then radii as rows (r, 0, 0)).
+Json clump_key(const std::string& source, const Clump& c) {
+  Mesh m;
+  m.V.resize(2 * c.size(), 3);
+  m.V.topRows(c.size()) = c.centres;
+  m.V.bottomRows(c.size()).setZero();
+  m.V.bottomRows(c.size()).col(0) = c.radii;
+  return Json{{"source", source}, {"name", ""}, {"hash", geometry_hash(m)}};
+}
+
+Json exported_json(const Item& it, const ExportedParticle& p) {
+  return Json{{"source", it.source},
+              {"name", it.particle.name},
+              {"kind", it.is_clump ? "clump" : "mesh"},
+              {"written_as", p.name},
+              {"volume", json_number(p.volume)},
+              {"mass", json_number(p.mass)},
+              {"centroid", vec(p.centroid)},
+              {"principal_moments", vec(p.principal_moments)},
+              {"elements", p.elements},
+              {"pose", Json{{"rotation", mat(p.pose.rotation)}, {"translation", vec(p.pose.translation)}}}};
 }
 
 void add_common_options(CLI::App* c, ExportCommandOptions& o) {
@@ -148,6 +162,7 @@ CLI::App* add_export_command(CLI::App& app, ExportCommandOptions& o) {
   c->add_option("--out", o.out, "Output file (directory for mercurydpm); default <stem of first FILE>_<target>...");
   add_common_options(c, o);
   add_input_options(c, o.input);
+  add_run_options(c, o.run);
   return c;
 }
 
@@ -217,40 +232,91 @@ int run_export(const ExportCommandOptions& o) {
     return exit_usage;
   }
 
+  if (o.run.resume && o.run.jsonl_path.empty()) {
+    std::cerr << "grainshape: --resume needs --jsonl PATH (the log of the run to resume)\n";
+    return exit_usage;
+  }
   Json errors = Json::array();
   bool failed = false;
+  std::size_t refused = 0, unread = 0;
   // Read every file; a file that cannot be read (or is the wrong kind for the target) is reported.
-  std::vector<Item> items;
-  for (const std::string& file : o.files) {
-    try {
-      const bool as_clump = clump_extension(file) || (fs::is_regular_file(file) && looks_like_clump_csv(file));
-      if (as_clump) {
-        if (!target->takes_clumps)
-          throw InvalidInputError("--to " + target->name +
-                                  " takes surface meshes, not clump files (x,y,z,r spheres)");
-        Item it;
-        it.source = file;
-        it.is_clump = true;
-        it.clump = read_clump_csv(file);
-        items.push_back(std::move(it));
-      } else {
-        if (!target->takes_meshes)
-          throw InvalidInputError("--to " + target->name +
-                                  " takes clump files (x,y,z,r CSV), not meshes: make one with `grainshape clump " +
-                                  file + " --out CLUMP.csv`");
-        ParticleSet ps = load_input(file, o.input).particles; // meshes, images, tet meshes, point clouds
-        for (Particle& p : ps) {
-          Item it;
-          it.source = file;
-          it.name = p.name;
-          it.particle = std::move(p);
-          items.push_back(std::move(it));
-        }
-      }
-    } catch (const std::exception& e) {
-      report_error(file, e.what(), errors);
-      failed = true;
+  auto load = [&](const std::string& file) -> std::vector<Item> {
+    const bool as_clump = clump_extension(file) || (fs::is_regular_file(file) && looks_like_clump_csv(file));
+    if (as_clump) {
+      if (!target->takes_clumps)
+        throw InvalidInputError("--to " + target->name + " takes surface meshes, not clump files (x,y,z,r spheres)");
+      std::vector<Item> one(1);
+      one[0].is_clump = true;
+      one[0].clump = read_clump_csv(file);
+      one[0].key = clump_key(file, one[0].clump);
+      return one;
     }
+    if (!target->takes_meshes)
+      throw InvalidInputError("--to " + target->name +
+                              " takes clump files (x,y,z,r CSV), not meshes: make one with `grainshape clump " + file +
+                              " --out CLUMP.csv`");
+    return load_run_items(file, o.input); // meshes, images, tet meshes, point clouds
+  };
+  // A particle written alone into a scratch folder: its check (the writer refuses it or not) and its row.
+  const std::string scratch_name = o.out.empty() ? "particle" + target->suffix : fs::path(o.out).filename().string();
+  auto alone = [&](const Item& it) {
+    Json row{{"source", it.source}, {"name", it.particle.name}, {"kind", it.is_clump ? "clump" : "mesh"}};
+    std::error_code ec;
+    const fs::path scratch = fs::temp_directory_path(ec) /
+                             ("grainshape_export_" + std::to_string(::getpid()) + "_" + std::to_string(it.ordinal));
+    try {
+      fs::create_directories(scratch, ec);
+      const ExportReport r = write_items(*target, {&it}, (scratch / scratch_name).string(), eo, to);
+      Json written = Json::array();
+      for (const ExportedParticle& p : r.particles) {
+        Json e = exported_json(it, p);
+        for (const char* k : {"source", "name", "kind", "written_as"}) e.erase(k);
+        written.push_back(std::move(e));
+      }
+      row["written"] = written;
+    } catch (const std::exception& e) {
+      row["error"] = with_source(it.source, (it.particle.name.empty() ? "" : it.particle.name + ": ") + e.what());
+    }
+    fs::remove_all(scratch, ec);
+    return row;
+  };
+  // With --jsonl every particle is checked alone as it is read (in parallel), which is its logged row, so
+  // a resumed run skips it; the batch below then holds only the particles that passed. Without a log the
+  // batch is written at once and particles are checked alone (in parallel) only when it fails, to find the
+  // ones the writer refuses: the writer then runs once per particle, not twice.
+  const bool check_each = !o.run.jsonl_path.empty();
+  auto work = [&](Item& it) {
+    it.rows = {check_each ? alone(it) : Json{{"source", it.source}, {"name", it.particle.name}}};
+  };
+  std::vector<std::pair<std::size_t, Json>> ordered_errors; // (ordinal, error): written in input order
+  auto add_error = [&](std::size_t ordinal, const std::string& source, const std::string& message) {
+    ordered_errors.emplace_back(ordinal, Json{{"source", source}, {"message", message}});
+    failed = true;
+  };
+  std::vector<Item> items;
+  std::optional<ParticleRun> run;
+  try {
+    run.emplace(o.run, o.files.size());
+    run->keep_geometry(true); // the batch file needs every particle that passed
+    run->run(o.files, load, work, [&](Item& it) {
+      if (!it.source_error.empty()) {
+        add_error(it.ordinal, it.source, it.source_error);
+        ++unread;
+        return;
+      }
+      const Json& row = it.rows.front();
+      if (row.contains("error")) {
+        const std::string message = row["error"].get<std::string>();
+        if (!it.restored) run->error(message);
+        add_error(it.ordinal, it.source, message);
+        ++refused;
+        return;
+      }
+      items.push_back(std::move(it));
+    });
+  } catch (const IOError& e) {
+    std::cerr << "grainshape: " << e.what() << '\n';
+    return exit_input;
   }
 
   std::string out = o.out;
@@ -276,54 +342,51 @@ int run_export(const ExportCommandOptions& o) {
     try {
       report = write_items(*target, kept, path, eo, to);
     } catch (const std::exception& batch_error) {
-      // Find the particles the writer refuses by writing each alone into a scratch directory, report
-      // those and write the others.
-      std::error_code ec;
-      const fs::path scratch = fs::temp_directory_path(ec) / ("grainshape_export_" + std::to_string(::getpid()));
-      fs::create_directories(scratch, ec);
       std::vector<const Item*> good;
-      for (const Item* it : group) {
-        try {
-          write_items(*target, {it}, (scratch / fs::path(path).filename()).string(), eo, to);
-          good.push_back(it);
-        } catch (const std::exception& e) {
-          report_error(it->source, (it->name.empty() ? "" : it->name + ": ") + e.what(), errors);
-          failed = true;
+      if (!check_each) { // find the particles the writer refuses: each alone, in parallel
+        std::vector<Json> rows(group.size());
+        std::size_t next = 0;
+        run_in_order<std::size_t>(
+            o.run.jobs,
+            [&]() -> std::optional<std::size_t> { return next < group.size() ? std::optional(next++) : std::nullopt; },
+            [&](std::size_t& i) { rows[i] = alone(*group[i]); }, [](std::size_t&&) {});
+        for (std::size_t i = 0; i < group.size(); ++i) {
+          if (rows[i].contains("error")) {
+            const std::string message = rows[i]["error"].get<std::string>();
+            run->error(message);
+            add_error(group[i]->ordinal, group[i]->source, message);
+            ++refused;
+          } else {
+            good.push_back(group[i]);
+          }
         }
       }
-      fs::remove_all(scratch, ec);
-      kept = good;
-      if (kept.size() == group.size()) { // each alone is fine: the batch itself failed (e.g. the output)
-        report_error(path, batch_error.what(), errors);
-        failed = true;
+      if (check_each || good.size() == group.size()) { // each alone is fine: the batch itself failed (e.g. the output)
+        run->progress().clear();
+        std::cerr << "grainshape: " << with_source(path, batch_error.what()) << '\n';
+        add_error(std::numeric_limits<std::size_t>::max(), path, with_source(path, batch_error.what()));
         continue;
       }
+      kept = good;
       if (kept.empty()) continue;
       try {
         report = write_items(*target, kept, path, eo, to);
       } catch (const std::exception& e) {
-        report_error(path, e.what(), errors);
-        failed = true;
+        run->progress().clear();
+        std::cerr << "grainshape: " << with_source(path, e.what()) << '\n';
+        add_error(std::numeric_limits<std::size_t>::max(), path, with_source(path, e.what()));
         continue;
       }
     }
     for (std::size_t i = 0; i < report.particles.size() && i < kept.size(); ++i) {
       const ExportedParticle& p = report.particles[i];
       const Item& it = *kept[i];
-      std::fprintf(stderr, "%s%s%s: %s %s, volume %.6g %s^3, mass %.6g, principal moments %.6g %.6g %.6g\n",
-                   it.source.c_str(), it.name.empty() ? "" : " ", it.name.c_str(), target->name.c_str(), p.name.c_str(),
-                   p.volume, unit_symbol(eo.output_unit).c_str(), p.mass, p.principal_moments(0),
-                   p.principal_moments(1), p.principal_moments(2));
-      particles.push_back(Json{{"source", it.source},
-                               {"name", it.name},
-                               {"kind", it.is_clump ? "clump" : "mesh"},
-                               {"written_as", p.name},
-                               {"volume", json_number(p.volume)},
-                               {"mass", json_number(p.mass)},
-                               {"centroid", vec(p.centroid)},
-                               {"principal_moments", vec(p.principal_moments)},
-                               {"elements", p.elements},
-                               {"pose", Json{{"rotation", mat(p.pose.rotation)}, {"translation", vec(p.pose.translation)}}}});
+      if (it.line)
+        std::fprintf(stderr, "%s%s%s: %s %s, volume %.6g %s^3, mass %.6g, principal moments %.6g %.6g %.6g\n",
+                     it.source.c_str(), it.particle.name.empty() ? "" : " ", it.particle.name.c_str(),
+                     target->name.c_str(), p.name.c_str(), p.volume, unit_symbol(eo.output_unit).c_str(), p.mass,
+                     p.principal_moments(0), p.principal_moments(1), p.principal_moments(2));
+      particles.push_back(exported_json(it, p));
     }
     for (const std::string& f : report.files) files.push_back(f);
     for (const std::string& w : report.warnings) {
@@ -332,6 +395,10 @@ int run_export(const ExportCommandOptions& o) {
     }
   }
 
+  run->finish("exported", items.size() + refused, refused, unread);
+  std::stable_sort(ordered_errors.begin(), ordered_errors.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [ordinal, e] : ordered_errors) errors.push_back(std::move(e));
   if (!o.json_path.empty()) {
     Json j;
     j["grainshape_version"] = version();
@@ -344,8 +411,7 @@ int run_export(const ExportCommandOptions& o) {
     j["particles"] = particles;
     j["warnings"] = warnings;
     j["errors"] = errors;
-    std::ofstream f(o.json_path);
-    if (!(f << j.dump(2, ' ', false, Json::error_handler_t::replace) << '\n')) {
+    if (!write_text_atomic(o.json_path, j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n")) {
       std::cerr << "grainshape: " << o.json_path << ": cannot write\n";
       return exit_input;
     }
