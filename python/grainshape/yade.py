@@ -14,7 +14,11 @@ clump's mass is the exact union's and its inertia the union's tensor about YADE'
 centroid YADE takes from the spheres; the parallel-axis shift moves the exact tensor there) in YADE's
 clump axes, of which YADE keeps the diagonal — what export's write_yade_clump_script does. A Polyhedra
 body is convex (YADE takes the hull of its vertices): it gets the hull's vertices, and YADE computes the
-mass and inertia of that polyhedron exactly.
+mass and inertia of that polyhedron exactly. A PotentialParticle body (Boon et al. 2013; Debian's YADE
+has PotentialParticle, not PotentialBlock) gets the planes, r, R and k that the export module derives
+for its yade-potential-particle script (export/yade.h: the hull in its principal frame, coplanar faces
+merged, r a fraction of the smallest plane distance, R a multiple of the circumradius), taken from the
+library without a file, and the hull's exact volume and principal inertia, as that script sets them.
 """
 
 import numpy as np
@@ -22,6 +26,7 @@ import numpy as np
 from ._grainshape import InvalidInputError
 from ._grainshape import clump as _clump
 from ._grainshape import core as _core
+from ._grainshape import export as _export
 
 
 def _yade():
@@ -84,3 +89,46 @@ def polyhedron_body(mesh, material=None, *, density=None, scale=1.0, fixed=False
     hull = _core.convex_hull(m).mesh
     vertices = [Vector3(*map(float, v)) for v in np.asarray(hull.V) * float(scale)]
     return O.bodies.append(utils.polyhedron(vertices, fixed=bool(fixed), material=mat))
+
+
+def potential_particle_body(mesh, material=None, *, density=None, scale=1.0, r_fraction=0.5, R_factor=1.0, k=0.3,
+                            place=True, fixed=False):
+    """Append a YADE PotentialParticle body of a mesh's convex hull; returns (body id, shape).
+
+    ``shape`` is the grainshape.export.PotentialShape the body was made of (planes a, b, c, d in the
+    particle's principal frame, r, R, k, volume, mass, principal moments). r_fraction, R_factor and k
+    are the export's PotentialShapeOptions (docs/export.md). With ``place`` the body sits where the
+    mesh is (centroid and principal axes), else at the origin in its principal frame. Without
+    ``material`` a FrictMat of ``density`` is made; the body's mass and inertia are the hull's exact
+    values for the material's density. Raises InvalidInputError for a mesh whose hull encloses no
+    volume, or options outside their ranges (r_fraction in (0, 1), R_factor >= 1, k in [0, 1))."""
+    utils, O, FrictMat, _, Vector3, Matrix3 = _yade()
+    from yade.wrapper import Body, PotentialParticle
+
+    try:
+        from yade.minieigenHP import Quaternion
+    except ImportError:
+        from minieigen import Quaternion
+    mat = _material(O, material, density, FrictMat)
+    m = mesh.mesh if isinstance(mesh, _core.Particle) else mesh
+    o = _export.ExportOptions()
+    o.input_unit = _export.LengthUnit.m
+    o.output_unit = _export.LengthUnit.m
+    o.density = float(mat.density)
+    so = _export.PotentialShapeOptions()
+    so.r_fraction, so.R_factor, so.k = float(r_fraction), float(R_factor), float(k)
+    (shape, info), = _export.potential_shapes([_core.Particle(_core.scaled(m, float(scale)), "grain")], o, so)[0]
+    b = Body()
+    h = shape.R / so.R_factor  # the circumradius, the export script's halfsize
+    box = Vector3(h, h, h)
+    b.shape = PotentialParticle(k=shape.k, r=shape.r, R=shape.R, a=list(shape.a), b=list(shape.b), c=list(shape.c),
+                                d=list(shape.d), isBoundary=False, color=[0.7, 0.6, 0.5], AabbMinMax=True,
+                                minAabb=box, maxAabb=box, minAabbRotated=box, maxAabbRotated=box, fixedNormal=False)
+    # _commonBodySetup multiplies the geometric volume and inertia by the material's density.
+    geometric = Vector3(*[float(v) / o.density for v in shape.principal_moments])
+    pos = Vector3(*map(float, info.pose.translation)) if place else Vector3(0, 0, 0)
+    utils._commonBodySetup(b, float(shape.volume), geometric, material=mat, pos=pos, fixed=bool(fixed))
+    if place:
+        Rm = np.asarray(info.pose.rotation)
+        b.state.ori = Quaternion(Matrix3(*[float(v) for v in Rm.reshape(-1)]))
+    return O.bodies.append(b), shape

@@ -2,6 +2,8 @@
 // properties (docs/clump.md).
 #include "bindings.h"
 
+#include <grainshape/clump/clump_quality.h>
+#include <grainshape/clump/clump_surface.h>
 #include <grainshape/clump/generate_clump.h>
 #include <grainshape/clump/union_properties.h>
 
@@ -112,6 +114,48 @@ void bind_clump(py::module_& m) {
         return union_properties(c, o);
       },
       py::arg("clump"), py::arg("density") = 1.0, release_gil());
+  py::class_<ClumpSurfaceOptions>(m, "ClumpSurfaceOptions", "clump/clump_surface.h")
+      .def(py::init<>())
+      .def_readwrite("resolution", &ClumpSurfaceOptions::resolution)
+      .def_readwrite("cell_size", &ClumpSurfaceOptions::cell_size);
+  py::class_<ClumpSurface>(m, "ClumpSurface", "A closed surface of the union of the spheres")
+      .def_readonly("mesh", &ClumpSurface::mesh)
+      .def_readonly("spheres_used", &ClumpSurface::spheres_used)
+      .def_readonly("unprojected_vertices", &ClumpSurface::unprojected_vertices)
+      .def_readonly("cell_size", &ClumpSurface::cell_size);
+  m.def("clump_surface", &clump_surface, py::arg("clump"), py::arg("options") = ClumpSurfaceOptions{}, release_gil());
+
+  py::class_<ClumpQualityOptions>(m, "ClumpQualityOptions", "clump/clump_quality.h")
+      .def(py::init<>())
+      .def_readwrite("grid_resolution", &ClumpQualityOptions::grid_resolution)
+      .def_readwrite("surface", &ClumpQualityOptions::surface);
+  py::class_<ClumpQuality>(m, "ClumpQuality",
+                           "How well a clump represents its particle (clump/clump_quality.h); the CLI's clump JSON "
+                           "writes moment_errors as inertia_errors")
+      .def_readonly("spheres", &ClumpQuality::spheres)
+      .def_readonly("particle_volume", &ClumpQuality::particle_volume)
+      .def_readonly("clump_volume", &ClumpQuality::clump_volume)
+      .def_readonly("volume_error", &ClumpQuality::volume_error)
+      .def_readonly("sphere_sum_volume_error", &ClumpQuality::sphere_sum_volume_error)
+      .def_readonly("particle_moments", &ClumpQuality::particle_moments)
+      .def_readonly("clump_moments", &ClumpQuality::clump_moments)
+      .def_readonly("moment_errors", &ClumpQuality::moment_errors)
+      .def_readonly("centroid_offset", &ClumpQuality::centroid_offset)
+      .def_readonly("volume_outside", &ClumpQuality::volume_outside)
+      .def_readonly("volume_uncovered", &ClumpQuality::volume_uncovered)
+      .def_readonly("symmetric_difference", &ClumpQuality::symmetric_difference)
+      .def_readonly("hausdorff", &ClumpQuality::hausdorff)
+      .def_readonly("hausdorff_particle_to_clump", &ClumpQuality::hausdorff_particle_to_clump)
+      .def_readonly("hausdorff_clump_to_particle", &ClumpQuality::hausdorff_clump_to_particle)
+      .def_readonly("equivalent_diameter", &ClumpQuality::equivalent_diameter)
+      .def_readonly("particle_dimensions", &ClumpQuality::particle_dimensions)
+      .def_readonly("clump_dimensions", &ClumpQuality::clump_dimensions)
+      .def_readonly("particle_surface_area", &ClumpQuality::particle_surface_area)
+      .def_readonly("clump_surface_area", &ClumpQuality::clump_surface_area)
+      .def_readonly("particle_form", &ClumpQuality::particle_form)
+      .def_readonly("clump_form", &ClumpQuality::clump_form);
+  m.def("clump_quality", &clump_quality, py::arg("clump"), py::arg("particle"),
+        py::arg("options") = ClumpQualityOptions{}, release_gil());
 }
 
 } // namespace grainshape::python

@@ -2,9 +2,12 @@
 #include "bindings.h"
 
 #include <grainshape/fidelity/decimate.h>
+#include <grainshape/fidelity/fidelity_select.h>
 #include <grainshape/fidelity/fidelity_sweep.h>
 #include <grainshape/fidelity/hausdorff.h>
 #include <grainshape/fidelity/shape_distribution.h>
+
+#include <optional>
 
 namespace grainshape::python {
 
@@ -99,6 +102,63 @@ void bind_fidelity(py::module_& m) {
   m.def("ternary_bin", &ternary_bin, py::arg("flatness"), py::arg("elongation"), py::arg("compactness"),
         py::arg("bins_per_side"));
   m.def("ternary_emd", &ternary_emd, py::arg("p"), py::arg("q"), py::arg("bins_per_side"), release_gil());
+  py::class_<Tolerance>(m, "Tolerance", "|error| of metric must not exceed max_error (fidelity/fidelity_select.h)")
+      .def(py::init([](std::string metric, double max_error) { return Tolerance{std::move(metric), max_error}; }),
+           py::arg("metric"), py::arg("max_error"))
+      .def_readwrite("metric", &Tolerance::metric)
+      .def_readwrite("max_error", &Tolerance::max_error)
+      .def("__repr__", [](const Tolerance& t) {
+        return "<grainshape.fidelity.Tolerance " + t.metric + "=" + std::to_string(t.max_error) + ">";
+      });
+  m.def("parse_tolerances", &parse_tolerances, py::arg("spec"), py::arg("metric_names"),
+        "'volume=0.02,inertia=5%,angelidakis.flatness=0.02' → [Tolerance] (the CLI's --tol)");
+  py::class_<LevelCheck>(m, "LevelCheck")
+      .def_readonly("target", &LevelCheck::target)
+      .def_readonly("count", &LevelCheck::count)
+      .def_readonly("passes", &LevelCheck::passes)
+      .def_readonly("worst_metric", &LevelCheck::worst_metric)
+      .def_readonly("worst_ratio", &LevelCheck::worst_ratio);
+  m.def("check_level", &check_level, py::arg("level"), py::arg("tolerances"), py::arg("metric_names"));
+  py::class_<SelectionOptions>(m, "SelectionOptions")
+      .def(py::init<>())
+      .def_readwrite("tolerances", &SelectionOptions::tolerances)
+      .def_readwrite("min_faces", &SelectionOptions::min_faces)
+      .def_readwrite("min_spheres", &SelectionOptions::min_spheres)
+      .def_readwrite("max_spheres", &SelectionOptions::max_spheres)
+      .def_readwrite("neighbours", &SelectionOptions::neighbours)
+      .def_readwrite("probe_coarser", &SelectionOptions::probe_coarser)
+      .def_readwrite("fidelity", &SelectionOptions::fidelity);
+  py::class_<Selection>(m, "Selection", "The fewest faces or spheres within the tolerances")
+      .def_readonly("found", &Selection::found)
+      .def_readonly("target", &Selection::target)
+      .def_readonly("level", &Selection::level)
+      .def_readonly("evaluations", &Selection::evaluations)
+      .def_readonly("non_monotone", &Selection::non_monotone);
+  // `original`: the input's fidelity_metrics for options.fidelity (e.g. a sweep's original level), or None.
+  m.def(
+      "select_faces",
+      [](const Mesh& mesh, const SelectionOptions& o, const std::optional<std::vector<double>>& original) {
+        return select_faces(mesh, o, original ? &*original : nullptr);
+      },
+      py::arg("mesh"), py::arg("options"), py::arg("original") = py::none(), release_gil());
+  m.def(
+      "select_spheres",
+      [](const Mesh& mesh, ClumpMethod method, const SelectionOptions& o,
+         const std::optional<std::vector<double>>& original) {
+        return select_spheres(mesh, method, o, original ? &*original : nullptr);
+      },
+      py::arg("mesh"), py::arg("method"), py::arg("options"), py::arg("original") = py::none(), release_gil());
+  py::class_<SelectionCost>(m, "SelectionCost")
+      .def_readonly("particles", &SelectionCost::particles)
+      .def_readonly("selected_total", &SelectionCost::selected_total)
+      .def_readonly("fixed_level", &SelectionCost::fixed_level)
+      .def_readonly("fixed_total", &SelectionCost::fixed_total)
+      .def_readonly("saved", &SelectionCost::saved)
+      .def_readonly("uniform_level", &SelectionCost::uniform_level)
+      .def_readonly("uniform_total", &SelectionCost::uniform_total);
+  m.def("selection_cost", &selection_cost, py::arg("selected_counts"), py::arg("fixed_level"));
+  m.def("fidelity_metrics", py::overload_cast<const Mesh&, const FidelityOptions&>(&fidelity_metrics), py::arg("mesh"),
+        py::arg("options") = FidelityOptions{}, release_gil());
 }
 
 } // namespace grainshape::python

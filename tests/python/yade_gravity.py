@@ -1,7 +1,7 @@
-"""grainshape.yade inside YADE (ctest label engines; docs/python.md, "YADE"): a clump and a Polyhedra body
-made from grainshape objects without files, 100 steps of gravity on a floor each. Checks the bodies'
-masses and inertia against the exact values computed here, that gravity moved them and that nothing went
-through the floor.
+"""grainshape.yade inside YADE (ctest label engines; docs/python.md, "YADE"): a clump, a Polyhedra body and
+a PotentialParticle body made from grainshape objects without files, 100 steps of gravity on a floor
+each. Checks the bodies' masses and inertia against the exact values computed here, that gravity moved
+them, that they stayed where they fell and that nothing went through the floor.
 
     PYTHONPATH=build/python yade -n -x tests/python/yade_gravity.py EXAMPLES_DIR
 Prints PASS/FAIL lines and exits 1 on any failure.
@@ -16,10 +16,16 @@ import grainshape as gs
 import grainshape.yade as gy
 from yade import utils
 from yade.wrapper import (Bo1_Box_Aabb, Bo1_Polyhedra_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Ig2_Wall_Polyhedra_PolyhedraGeom, ForceResetter, FrictMat,
-                          Ig2_Box_Sphere_ScGeom, Ig2_Sphere_Sphere_ScGeom,
+                          Body, Ig2_Box_Sphere_ScGeom, Ig2_PP_PP_ScGeom, Ig2_Sphere_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_FrictPhys,
+                          Ip2_FrictMat_FrictMat_KnKsPhys, Law2_SCG_KnKsPhys_KnKsLaw, PotentialParticle, PotentialParticle2AABB,
                           Ip2_PolyhedraMat_PolyhedraMat_PolyhedraPhys, Law2_PolyhedraGeom_PolyhedraPhys_Volumetric,
                           Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator, Omega, PolyhedraMat)
+
+try:
+    from yade.minieigenHP import Vector3
+except ImportError:  # older YADE builds
+    from minieigen import Vector3
 
 O = Omega()
 examples = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..", "examples")
@@ -126,6 +132,116 @@ low = min((p.state.pos + R * v)[2] for v in p.shape.v)
 check("polyhedron fell", p.state.pos[2] < z0, f"centre z {z0:.6g} -> {p.state.pos[2]:.6g} after {O.iter} steps")
 check("polyhedron above the floor", low > -0.02 * size, f"lowest vertex z = {low:.3g} (size {size:.3g})")
 check("polyhedron touched the floor", contacts > 0, f"up to {contacts} contacts")
+
+# --- a PotentialParticle body of rock_001 (mm -> m) on a PotentialParticle slab (top face at z = 0) -----------
+# Boon et al. 2013's potential, normalised as YADE's Ig2_PP_PP_ScGeom evaluates it:
+# f(x) = (1-k)(sum <a_i.x - d_i>^2 / r^2 - 1) + k(|x|^2 / R^2 - 1),
+# <.> the Macaulay bracket; the body is f <= 0 in its own frame. YADE keeps no vertices of the body, so its
+# lowest point is found here along rays from the centroid (f is convex and negative there): 4,000 spread
+# over the sphere, then three rounds of 400 in shrinking cones about the lowest so far.
+def pp_rays(s, u):
+    a = np.array([list(s.a), list(s.b), list(s.c)]).T
+    d = np.array(list(s.d))
+    lo, hi = np.zeros(len(u)), np.full(len(u), 2 * s.R)
+    for _ in range(60):
+        t = 0.5 * (lo + hi)
+        x = u * t[:, None]
+        f = (1 - s.k) * (np.sum(np.maximum(x @ a.T - d, 0) ** 2, axis=1) / s.r ** 2 - 1) + s.k * (np.sum(x * x, axis=1) / s.R ** 2 - 1)
+        inside = f <= 0
+        lo, hi = np.where(inside, t, lo), np.where(inside, hi, t)
+    return u * lo[:, None]
+
+
+def sphere_directions(n):
+    i = np.arange(n) + 0.5
+    polar, azimuth = np.arccos(1 - 2 * i / n), np.pi * (1 + 5 ** 0.5) * i
+    return np.stack([np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar), np.cos(polar)], axis=1)
+
+
+def pp_lowest(body, s):
+    Q = body.state.ori.toRotationMatrix()
+    R = np.array([[Q[i, j] for j in range(3)] for i in range(3)])
+    pos = np.array([body.state.pos[i] for i in range(3)])
+    u = sphere_directions(4000)
+    z = (pos + pp_rays(s, u) @ R.T)[:, 2]
+    best, zbest = u[np.argmin(z)], z.min()
+    cone = sphere_directions(400)
+    cone = cone[cone[:, 2] > 0]  # a hemisphere, squeezed into a cone about +z, then turned onto `best`
+    for angle in (0.1, 0.02, 0.004):
+        v = cone[:, :2] * angle
+        e1 = np.cross(best, [1.0, 0, 0] if abs(best[0]) < 0.9 else [0, 1.0, 0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(best, e1)
+        w = best + v[:, :1] * e1 + v[:, 1:] * e2
+        w /= np.linalg.norm(w, axis=1)[:, None]
+        z = (pos + pp_rays(s, w) @ R.T)[:, 2]
+        if z.min() < zbest:
+            best, zbest = w[np.argmin(z)], z.min()
+    return zbest
+
+
+O.reset()
+rock = gs.read(os.path.join(examples, "grains", "rock_001.ply"))[0].mesh
+hull = gs.convex_hull(gs.core.scaled(rock, scale)).mesh
+ppmat = FrictMat(density=rho, frictionAngle=0.5)
+O.materials.append(ppmat)
+qid, shape = gy.potential_particle_body(rock, ppmat, scale=scale)  # placed where the grain is
+q = O.bodies[qid]
+exact = gs.mass_properties(hull, density=rho)
+check("potential particle mass", rel(q.state.mass, exact.mass) < 1e-12, f"{q.state.mass:.6g} kg vs hull {exact.mass:.6g} kg")
+qm = sorted(q.state.inertia[i] for i in range(3))
+check("potential particle inertia", max(rel(x, y) for x, y in zip(qm, np.asarray(exact.principal_moments))) < 1e-9,
+      f"{qm[0]:.6g}, {qm[1]:.6g}, {qm[2]:.6g} vs {', '.join(f'{v:.6g}' for v in np.asarray(exact.principal_moments))} kg m^2")
+check("potential particle centroid", np.linalg.norm(np.array([q.state.pos[i] for i in range(3)]) - np.asarray(exact.centroid)) < 1e-12,
+      f"body at the hull's centroid {np.asarray(exact.centroid)}")
+# The planes d + r are the hull's faces: every hull vertex is on or inside each plane and each plane holds one.
+Qo = q.state.ori.toRotationMatrix()
+Ro = np.array([[Qo[i, j] for j in range(3)] for i in range(3)])
+local = (np.asarray(hull.V) - np.asarray(exact.centroid)) @ Ro  # body frame
+planes = np.array([list(shape.a), list(shape.b), list(shape.c)]).T
+reach = local @ planes.T - (np.array(list(shape.d)) + shape.r)
+size = float(np.ptp(np.asarray(hull.V), axis=0).max())
+check("potential particle planes are the hull's faces", abs(reach.max(axis=0)).max() < 1e-9 * size,
+      f"{len(shape.d)} planes, max |max_v n.v - (d + r)| = {abs(reach.max(axis=0)).max():.2g} m")
+
+# Lift the body so that its surface just clears the slab, then by the drop height (as the other bodies).
+R, half = shape.R, 4 * shape.R
+t, rr = 0.5 * R, 0.01 * R
+box = Vector3(half, half, t)
+floor = Body()
+floor.shape = PotentialParticle(k=0.0, r=rr, R=10 * half, a=[1, -1, 0, 0, 0, 0], b=[0, 0, 1, -1, 0, 0], c=[0, 0, 0, 0, 1, -1],
+                                d=[half - rr, half - rr, half - rr, half - rr, t - rr, t - rr], isBoundary=False, AabbMinMax=True,
+                                minAabb=box, maxAabb=box, minAabbRotated=box, maxAabbRotated=box, fixedNormal=False)
+utils._commonBodySetup(floor, 8 * half * half * t, Vector3(1, 1, 1), material=ppmat, pos=Vector3(0, 0, -t), fixed=True)
+O.bodies.append(floor)
+Kn = 20 * q.state.mass * 9.81 / (1e-3 * R) / (0.1 * R * R)  # a contact area of ~0.1 R^2 (KnKs stiffness per area)
+O.engines = [
+    ForceResetter(),
+    InsertionSortCollider([PotentialParticle2AABB()], verletDist=0.01 * R),
+    InteractionLoop([Ig2_PP_PP_ScGeom(twoDimension=False, calContactArea=True, areaStep=5)],
+                    [Ip2_FrictMat_FrictMat_KnKsPhys(kn_i=Kn, ks_i=0.7 * Kn, Knormal=Kn, Kshear=0.7 * Kn, useFaceProperties=False,
+                                                    viscousDamping=0.5)],
+                    [Law2_SCG_KnKsPhys_KnKsLaw(label="law", neverErase=False)]),
+    NewtonIntegrator(damping=0.3, exactAsphericalRot=True, gravity=(0, 0, -9.81)),
+]
+O.dt = 0.1 * (q.state.mass / (Kn * 0.1 * R * R)) ** 0.5
+q.state.pos = q.state.pos + (0, 0, drop_height(O.dt) - pp_lowest(q, shape))
+start = np.array([q.state.pos[i] for i in range(3)])
+# 400 steps: falling freely the body would end 0.03 R below the slab's top, 6 times the overlap allowed.
+steps = 400
+contacts, low = 0, np.inf
+for _ in range(steps):
+    O.run(1, True)
+    contacts = max(contacts, O.interactions.countReal())
+    low = min(low, pp_lowest(q, shape))
+end = np.array([q.state.pos[i] for i in range(3)])
+v_fall = 9.81 * steps * O.dt
+check("potential particle fell", end[2] < start[2], f"centre z {start[2]:.6g} -> {end[2]:.6g} m after {O.iter} steps")
+check("potential particle touched the floor", contacts > 0, f"up to {contacts} contacts")
+check("potential particle above the floor", low > -0.005 * R, f"lowest surface point over the run z = {low:.3g} m (R {R:.3g} m)")
+check("potential particle stayed", np.linalg.norm(end[:2] - start[:2]) < 0.1 * R and q.state.vel.norm() < v_fall,
+      f"moved {np.linalg.norm(end[:2] - start[:2]):.3g} m sideways, speed {q.state.vel.norm():.3g} m/s < free fall {v_fall:.3g} m/s")
+check("potential particle mass kept", rel(q.state.mass, exact.mass) < 1e-12, f"{q.state.mass:.6g} kg")
 
 print("FAILED: " + ", ".join(failed) if failed else "ALL PASSED")
 sys.stdout.flush()
