@@ -30,8 +30,9 @@ __all__ = [
     "Mesh", "Particle", "Clump", "HeightMap", "Profile", "Analysis",
     "read", "load", "image_particles", "read_mesh", "write_mesh",
     "check_mesh", "mass_properties", "convex_hull", "characterise", "analyse", "analysis_options",
-    "generate_clump", "union_properties", "read_clump", "write_clump",
-    "write_export", "export_targets", "roughness_chain", "decimate", "hausdorff_distance",
+    "generate_clump", "union_properties", "read_clump", "write_clump", "clump_quality",
+    "write_export", "export_targets", "tetrahedralise", "roughness_chain", "decimate", "hausdorff_distance",
+    "select_faces", "select_spheres",
     "core", "form", "roundness", "roughness", "clump", "export", "imaging", "fidelity", "analysis",
 ]
 
@@ -181,6 +182,17 @@ def union_properties(c, density=1.0):
     return clump.union_properties(c, float(density))
 
 
+def clump_quality(c, particle, grid_resolution=128, surface_resolution=64):
+    """How well a clump represents its particle (clump/clump_quality.h): exact union vs mesh volume,
+    moments and centroid, grid overlap volumes at ``grid_resolution`` voxels along the longest edge,
+    Hausdorff distances to the clump surface (``surface_resolution``), dimensions and Angelidakis indices.
+    The CLI's clump JSON holds the same numbers (its inertia_errors are moment_errors here)."""
+    o = clump.ClumpQualityOptions()
+    o.grid_resolution = int(grid_resolution)
+    o.surface.resolution = int(surface_resolution)
+    return clump.clump_quality(c, _mesh(particle), o)
+
+
 def read_clump(path):
     """A clump from x,y,z,r lines (CLUMP's CSV layout, clump/clump.h)."""
     return clump.read_clump_csv(str(path))
@@ -223,6 +235,22 @@ def write_export(target, path, particles=(), clumps=(), *, input_unit, density, 
     ps = [as_particle(p) for p in particles]
     return export.write_export(target, ps, list(clumps), str(path), o,
                                target_options if target_options is not None else export.ExportTargetOptions())
+
+
+def tetrahedralise(mesh, element_size=-1.0, facet_distance=-1.0, radius_edge_ratio=3.0, lloyd=False, seed=0,
+                   max_elements=1e7):
+    """Tetrahedra of the solid a closed, outward mesh bounds (export/tetrahedral_mesh.h; CGAL Mesh_3), as the
+    abaqus export meshes it: an export.TetrahedralMesh with V (n×3) and T (m×4, positively oriented).
+    element_size bounds the circumradius (≤ 0: 1/10 of the bounding-box diagonal), facet_distance the
+    surface deviation (≤ 0: element_size/10). Deterministic for a seed."""
+    o = export.TetrahedralMeshOptions()
+    o.element_size = float(element_size)
+    o.facet_distance = float(facet_distance)
+    o.radius_edge_ratio = float(radius_edge_ratio)
+    o.lloyd = bool(lloyd)
+    o.seed = int(seed)
+    o.max_elements = float(max_elements)
+    return export.tetrahedralise(_mesh(mesh), o)
 
 
 # ---------------------------------------------------------------------------------------- roughness
@@ -289,6 +317,53 @@ def decimate(mesh, faces=0, max_error=0.0, convex=False, isochoric=False, policy
 def hausdorff_distance(a, b, relative_error=1e-4):
     """Two-sided Hausdorff distance between two surfaces, with its error bound (fidelity/hausdorff.h)."""
     return fidelity.hausdorff_distance(_mesh(a), _mesh(b), float(relative_error))
+
+
+def _selection_options(tolerances, dims, roundness, policy, convex, isochoric, hausdorff, max_spheres, neighbours,
+                       probe_coarser):
+    o = fidelity.SelectionOptions()
+    fo = fidelity.FidelityOptions()
+    if dims is not None:
+        fo.dimension_sources = [d if isinstance(d, form.DimensionSource) else form.dimension_source_from_string(d)
+                                for d in dims]
+    fo.roundness = bool(roundness)
+    fo.decimate.policy = fidelity.DecimatePolicy(policy) if isinstance(policy, str) else policy
+    fo.decimate.convex = bool(convex)
+    fo.decimate.isochoric = bool(isochoric)
+    fo.decimate.hausdorff = bool(hausdorff)
+    o.fidelity = fo
+    names = fidelity.fidelity_metric_names(fo)
+    if isinstance(tolerances, str):
+        o.tolerances = fidelity.parse_tolerances(tolerances, names)
+    elif isinstance(tolerances, dict):
+        o.tolerances = fidelity.parse_tolerances(",".join(f"{k}={v!r}" for k, v in tolerances.items()), names)
+    else:
+        o.tolerances = list(tolerances)
+    o.max_spheres = int(max_spheres)
+    o.neighbours = int(neighbours)
+    o.probe_coarser = bool(probe_coarser)
+    return o
+
+
+def select_faces(mesh, tolerances, *, dims=None, roundness=False, policy="quadric_volume", convex=False, isochoric=False,
+                 hausdorff=True, neighbours=2, probe_coarser=True, original=None):
+    """The fewest faces whose descriptor errors stay within ``tolerances`` (fidelity/fidelity_select.h;
+    the CLI's ``fidelity --select``): a string as --tol ("volume=0.02,inertia=5%"), a dict
+    {"volume": 0.02} or a list of fidelity.Tolerance. dims are dimension source names (default the
+    library's: min_volume and ellipsoid_lsq). ``original``: the input's fidelity_metrics when known."""
+    o = _selection_options(tolerances, dims, roundness, policy, convex, isochoric, hausdorff, 200, neighbours,
+                           probe_coarser)
+    return fidelity.select_faces(_mesh(mesh), o, original)
+
+
+def select_spheres(mesh, method, tolerances, *, max_spheres=200, dims=None, roundness=False, neighbours=2,
+                   probe_coarser=True, original=None):
+    """The fewest spheres of a clump method ("edt", "favier", "fm", "optimised") within ``tolerances``
+    (as select_faces), up to max_spheres."""
+    m = clump.ClumpMethod(method) if isinstance(method, str) else method
+    o = _selection_options(tolerances, dims, roundness, "quadric_volume", False, False, True, max_spheres, neighbours,
+                           probe_coarser)
+    return fidelity.select_spheres(_mesh(mesh), m, o, original)
 
 
 from .interop import from_open3d, from_trimesh, to_open3d, to_trimesh  # noqa: E402

@@ -1,7 +1,7 @@
 # pytest tests of the Python module (docs/python.md, "Tests"), one ctest test per file, label `python`.
 # They import grainshape from build/python and run the CLI for the comparisons.
 set(_py_tests test_cli_equality test_arrays test_exceptions test_threads test_clump_export test_roughness test_form
-  test_inputs)
+  test_inputs test_clump_quality test_tetrahedralise test_fidelity_select test_interop)
 foreach(t IN LISTS _py_tests)
   add_test(NAME python.${t}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py
