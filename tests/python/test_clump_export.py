@@ -86,3 +86,35 @@ def test_every_target_is_listed():
     names = [t.name for t in gs.export_targets()]
     assert names[:2] == ["yade-clumps", "yade-polyhedra"] and "vtk" in names and "yade-levelset" in names
     assert len(names) == 15 and len(set(names)) == 15
+
+
+def test_potential_shapes_are_the_exported_script(tmp_path):
+    # grainshape.yade builds PotentialParticle bodies from export.potential_shapes (no file): the same numbers
+    # as the yade-potential-particle script of the same particles, read back.
+    particles = [gs.read(str(GRAINS[k]))[0] for k in (2, 3)]  # rock_002, rock_003 (mm)
+    shape = gs.export.PotentialShapeOptions()
+    shape.r_fraction, shape.R_factor, shape.k = 0.4, 1.5, 0.2
+    o = gs.export.ExportOptions()
+    o.input_unit, o.density = gs.export.LengthUnit.mm, 2650.0
+    got, warnings = gs.export.potential_shapes(particles, o, shape)
+    to = gs.export.ExportTargetOptions()
+    to.potential = shape
+    r = gs.write_export("yade-potential-particle", tmp_path / "pp.py", particles, input_unit="mm", density=2650.0,
+                        target_options=to)
+    back = gs.export.read_yade_potential_script(str(tmp_path / "pp.py"))
+    assert len(got) == len(back) == 2 and warnings == r.warnings
+    for (s, info), b, p, part in zip(got, back, r.particles, particles):
+        assert (s.a, s.b, s.c, s.d, s.r, s.R, s.k) == (b.a, b.b, b.c, b.d, b.r, b.R, b.k)
+        assert (s.volume, s.mass) == (b.volume, b.mass) and np.array_equal(s.principal_moments, b.principal_moments)
+        assert np.array_equal(info.pose.rotation, p.pose.rotation) and np.array_equal(info.pose.translation, p.pose.translation)
+        # Independent: unit normals, R = 1.5 × the circumradius, r = 0.4 × the smallest plane distance, the hull's mass.
+        n = np.array([s.a, s.b, s.c]).T
+        assert np.allclose(np.linalg.norm(n, axis=1), 1, rtol=0, atol=1e-14)
+        hull = gs.convex_hull(gs.core.scaled(part.mesh, 1e-3)).mesh
+        local = (np.asarray(hull.V) - info.pose.translation) @ np.asarray(info.pose.rotation)
+        assert s.R == pytest.approx(1.5 * np.linalg.norm(local, axis=1).max(), rel=1e-12)
+        assert s.r == pytest.approx(0.4 * (np.array(s.d) + s.r).min(), rel=1e-12)
+        assert s.mass == pytest.approx(gs.mass_properties(hull, density=2650.0).mass, rel=1e-12)
+    shape.r_fraction = 1.0
+    with pytest.raises(gs.InvalidInputError, match="r_fraction"):
+        gs.export.potential_shapes(particles, o, shape)
