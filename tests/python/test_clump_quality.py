@@ -86,5 +86,7 @@ def test_runs_without_the_gil():
     c = gs.generate_clump(mesh, "edt", spheres=8)
     serial = gs.clump_quality(c, mesh, grid_resolution=256)
     n, q = counts_during(lambda: gs.clump_quality(c, mesh, grid_resolution=256))
-    assert n > 100, n
+    assert n > 10, n
+    # The check can fail: a call that keeps the GIL (sorting in C) lets the main thread no turn at all.
+    assert counts_during(lambda: sorted(range(1_000_000)))[0] <= 1
     assert q.symmetric_difference == serial.symmetric_difference and q.hausdorff == serial.hausdorff

@@ -229,18 +229,24 @@ q.state.pos = q.state.pos + (0, 0, drop_height(O.dt) - pp_lowest(q, shape))
 start = np.array([q.state.pos[i] for i in range(3)])
 # 400 steps: falling freely the body would end 0.03 R below the slab's top, 6 times the overlap allowed.
 steps = 400
-contacts, low = 0, np.inf
+contacts, low, top = 0, np.inf, -np.inf
 for _ in range(steps):
     O.run(1, True)
     contacts = max(contacts, O.interactions.countReal())
     low = min(low, pp_lowest(q, shape))
+    top = max(top, q.state.pos[2])
 end = np.array([q.state.pos[i] for i in range(3)])
-v_fall = 9.81 * steps * O.dt
+# Energy: the contacts and the damping may only take energy out of the fall, never put some in.
+Qe = q.state.ori.toRotationMatrix()
+w = np.array([[Qe[i, j] for j in range(3)] for i in range(3)]).T @ np.array([q.state.angVel[i] for i in range(3)])
+kinetic = 0.5 * q.state.mass * q.state.vel.squaredNorm() + 0.5 * sum(q.state.inertia[i] * w[i] ** 2 for i in range(3))
+fallen = q.state.mass * 9.81 * (start[2] - end[2])
 check("potential particle fell", end[2] < start[2], f"centre z {start[2]:.6g} -> {end[2]:.6g} m after {O.iter} steps")
 check("potential particle touched the floor", contacts > 0, f"up to {contacts} contacts")
 check("potential particle above the floor", low > -0.005 * R, f"lowest surface point over the run z = {low:.3g} m (R {R:.3g} m)")
-check("potential particle stayed", np.linalg.norm(end[:2] - start[:2]) < 0.1 * R and q.state.vel.norm() < v_fall,
-      f"moved {np.linalg.norm(end[:2] - start[:2]):.3g} m sideways, speed {q.state.vel.norm():.3g} m/s < free fall {v_fall:.3g} m/s")
+check("potential particle stayed", np.linalg.norm(end[:2] - start[:2]) < 0.1 * R and top <= start[2] and kinetic <= fallen,
+      f"moved {np.linalg.norm(end[:2] - start[:2]):.3g} m sideways, never above its start, kinetic energy "
+      f"{kinetic:.3g} J <= {fallen:.3g} J released by the fall")
 check("potential particle mass kept", rel(q.state.mass, exact.mass) < 1e-12, f"{q.state.mass:.6g} kg")
 
 print("FAILED: " + ", ".join(failed) if failed else "ALL PASSED")
