@@ -31,8 +31,8 @@ Tetrahedra tetrahedra_from_array(const py::handle& h, Eigen::Index nodes) {
     const auto u = py::array_t<unsigned long long, py::array::c_style>::ensure(a);
     for (py::ssize_t i = 0; i < u.size(); ++i)
       if (u.data()[i] >= static_cast<unsigned long long>(nodes))
-        throw InvalidInputError("T: element " + std::to_string(i / 4) + " has node index " + std::to_string(u.data()[i]) +
-                                ", outside [0, " + std::to_string(nodes) + ")");
+        throw InvalidInputError("T: element " + std::to_string(i / 4) + " has node index " +
+                                std::to_string(u.data()[i]) + ", outside [0, " + std::to_string(nodes) + ")");
   }
   const auto d = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
   Tetrahedra T(d.shape(0), 4);
@@ -53,9 +53,8 @@ Tetrahedra tetrahedra_from_array(const py::handle& h, Eigen::Index nodes) {
 /// Each shape comes with its report entry (pose back, volume, mass, principal moments); then the warnings
 /// (a non-convex particle replaced by its hull).
 using PotentialShapes = std::pair<std::vector<std::pair<PotentialShape, ExportedParticle>>, std::vector<std::string>>;
-PotentialShapes potential_shapes(const ParticleSet& particles,
-                                                                          const ExportOptions& options,
-                                                                          const PotentialShapeOptions& shape, bool block) {
+PotentialShapes potential_shapes(const ParticleSet& particles, const ExportOptions& options,
+                                 const PotentialShapeOptions& shape, bool block) {
   const int fd = memfd_create("grainshape_potential", MFD_CLOEXEC);
   if (fd < 0) throw IOError(std::string("potential shapes: memfd_create failed: ") + std::strerror(errno));
   struct Closer {
