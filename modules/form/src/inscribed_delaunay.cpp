@@ -261,7 +261,8 @@ DelaunayBoundResult delaunay_bound_maximum(const Mesh& mesh, double relative_gap
       const double predicted = v[3] + *std::min_element(bs.begin(), bs.end()); // model gain over fx
       if (!(predicted > 1e-15 * fx)) break;
       const Eigen::Vector3d trial = x + Eigen::Vector3d(v[0], v[1], v[2]);
-      const double ft = signed_distance(trial);
+      // Inside the ball (x, fx), which lies in the solid, no inside test is needed.
+      const double ft = (trial - x).norm() < fx ? std::sqrt(tree.squared_distance(pd(trial))) : signed_distance(trial);
       const double ratio = (ft - fx) / predicted;
       if (ft > fx) {
         x = trial;
@@ -403,10 +404,49 @@ DelaunayBoundResult delaunay_bound_maximum(const Mesh& mesh, double relative_gap
       hint = dt.insert(p, v->cell())->cell();
     }
   }
-  // Polish the best point found (refinement may have moved it) and up to two distant candidates.
+  // Polish the best point found (refinement may have moved it) and up to six distant candidates.
   if (std::find(polished.begin(), polished.end(), best) == polished.end()) candidates.push_back({L, best});
   polish(6);
+  // Then the interior circumcentres that hold the certificate above L — where a higher local maximum
+  // may still hide — largest first, skipping any within 0.1 % of the radius of a start or result.
+  {
+    std::vector<std::pair<double, Eigen::Vector3d>> holders;
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+      if (c->info().classified && c->info().interior && c->info().radius > L) holders.emplace_back(c->info().radius, c->info().centre);
+    std::sort(holders.begin(), holders.end(), [](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first > b.first;
+      return std::lexicographical_compare(a.second.data(), a.second.data() + 3, b.second.data(), b.second.data() + 3);
+    });
+    int done = 0;
+    for (const auto& [radius, centre] : holders) {
+      if (done >= 8 || radius <= L) break;
+      bool far = true;
+      for (const Eigen::Vector3d& q : polished) far = far && (centre - q).norm() > 1e-3 * radius;
+      if (!far) continue;
+      const double fc = signed_distance(centre);
+      if (!(fc > 0)) continue;
+      polish_from({fc, centre});
+      polished.push_back(best);
+      ++done;
+    }
+  }
   if (!have_best) throw SolverError(std::string(what) + ": no interior point found");
+  // The linear model sees no gain where the ball touches a surface edge or vertex and the distance to it
+  // grows only to second order sideways; a Nelder–Mead pass on the true distance from the best point
+  // (Nelder & Mead 1965), then the ascent again, picks that up.
+  {
+    const Eigen::Vector3d anchor = best;
+    const double reach = L;
+    auto near_distance = [&](const Eigen::Vector3d& x) { // the ball (anchor, reach) lies in the solid
+      return (x - anchor).norm() < reach ? std::sqrt(tree.squared_distance(pd(x))) : signed_distance(x);
+    };
+    const LocalMaximum m = maximise_nelder_mead(near_distance, best, L, 1e-3 * L, 1e-5 * L, 1e-10 * L, 1e-7 * L);
+    const LocalMaximum a = ascend(m.point, m.value);
+    if (a.value > L) {
+      L = a.value;
+      best = a.point;
+    }
+  }
 
   // The certificate: the largest interior circumradius or surface covering radius (cells not
   // classified count as interior).
