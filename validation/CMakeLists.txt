@@ -101,3 +101,8 @@ if(TARGET grainshape::clump)
   add_executable(clump_pareto clump_pareto.cpp)
   target_link_libraries(clump_pareto PRIVATE grainshape::clump)
 endif()
+if(TARGET grainshape::imaging)
+  # The generated inputs of the throughput benchmark (a 1.3M-face STL, a labelled image of 3,000 grains).
+  add_executable(throughput_inputs throughput_inputs.cpp)
+  target_link_libraries(throughput_inputs PRIVATE grainshape::imaging)
+endif()

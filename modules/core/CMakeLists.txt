@@ -10,6 +10,7 @@ find_library(GRAINSHAPE_ZIP_LIBRARY zip REQUIRED)
 find_path(GRAINSHAPE_PUGIXML_INCLUDE_DIR pugixml.hpp REQUIRED)
 find_library(GRAINSHAPE_PUGIXML_LIBRARY pugixml REQUIRED)
 find_package(assimp REQUIRED)
+find_package(TBB REQUIRED) # parallel stages of the checks (src/checks.cpp, src/self_intersections.cpp)
 find_library(GRAINSHAPE_GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(GRAINSHAPE_GMP_LIBRARY gmp REQUIRED)
 
@@ -37,7 +38,7 @@ grainshape_add_module(NAME core
     src/internal/topology.cpp
     src/internal/weld.cpp
   PUBLIC_LIBS Eigen3::Eigen
-  PRIVATE_LIBS CGAL::CGAL assimp::assimp ${GRAINSHAPE_GMPXX_LIBRARY} ${GRAINSHAPE_GMP_LIBRARY}
+  PRIVATE_LIBS CGAL::CGAL TBB::tbb assimp::assimp ${GRAINSHAPE_GMPXX_LIBRARY} ${GRAINSHAPE_GMP_LIBRARY}
     ${GRAINSHAPE_ZIP_LIBRARY} ${GRAINSHAPE_PUGIXML_LIBRARY})
 target_include_directories(grainshape_core SYSTEM PRIVATE
   ${GRAINSHAPE_NLOHMANN_JSON_INCLUDE_DIR} ${GRAINSHAPE_ZIP_INCLUDE_DIR} ${GRAINSHAPE_PUGIXML_INCLUDE_DIR})

@@ -6,6 +6,7 @@
 #include "internal/weld.h"
 
 #include <Eigen/Geometry>
+#include <tbb/task_group.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -48,6 +49,33 @@ std::int64_t count_non_manifold_vertices(const Triangles& F, Eigen::Index nv, co
   return std::count(bad.begin(), bad.end(), 1);
 }
 
+// Faces with the same vertex set as an earlier face: the faces' sorted index triples, bucketed by their
+// smallest index (a counting sort, linear), each bucket's few (middle, largest) pairs sorted; every
+// repeat of a triple counts once.
+std::int64_t count_duplicate_faces(const Triangles& F, Eigen::Index nv) {
+  const auto nf = F.rows();
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
+  std::vector<std::array<int, 3>> key(static_cast<size_t>(nf));
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    auto& t = key[static_cast<size_t>(f)];
+    t = {F(f, 0), F(f, 1), F(f, 2)};
+    std::sort(t.begin(), t.end());
+    ++start[static_cast<size_t>(t[0]) + 1];
+  }
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<std::pair<int, int>> rest(static_cast<size_t>(nf));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (const auto& t : key) rest[static_cast<size_t>(fill[static_cast<size_t>(t[0])]++)] = {t[1], t[2]};
+  std::int64_t duplicates = 0;
+  for (size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto first = rest.begin() + start[v], last = rest.begin() + start[v + 1];
+    if (last - first < 2) continue;
+    std::sort(first, last);
+    for (auto it = first + 1; it < last; ++it) duplicates += *it == *(it - 1);
+  }
+  return duplicates;
+}
+
 } // namespace
 
 MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
@@ -65,10 +93,15 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
   }
   if (!c.indices_valid || mesh.F.rows() == 0) return c; // nothing below is defined
   const double diag = (c.bbox_max - c.bbox_min).norm();
+  // The self-intersection test, the costliest check, runs beside the others (it reads the mesh only).
+  tbb::task_group tasks;
+  std::int64_t self_intersections = -1;
+  if (c.finite && options.self_intersections)
+    tasks.run([&] { self_intersections = count_self_intersections(mesh); });
 
   // Edges, boundary, non-manifold and orientation.
   const auto h = internal::sorted_half_edges(mesh.F);
-  const auto e = internal::summarize_edges(mesh.F);
+  const auto e = internal::summarize_edges(h);
   c.edges = e.edges;
   c.boundary_edges = e.boundary;
   c.non_manifold_edges = e.non_manifold;
@@ -96,15 +129,7 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
     if (0.5 * n.norm() <= min_area) ++c.degenerate_faces;
   }
 
-  // Duplicate faces: same vertex set.
-  std::vector<std::array<int, 3>> keys(static_cast<size_t>(mesh.F.rows()));
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    keys[f] = {mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
-    std::sort(keys[f].begin(), keys[f].end());
-  }
-  std::sort(keys.begin(), keys.end());
-  for (size_t i = 1; i < keys.size(); ++i)
-    if (keys[i] == keys[i - 1]) ++c.duplicate_faces;
+  c.duplicate_faces = count_duplicate_faces(mesh.F, mesh.V.rows());
 
   // Duplicate vertices within tolerance.
   if (c.finite) {
@@ -125,8 +150,9 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
   if (c.finite) {
     c.signed_volume = signed_volume(mesh);
     c.outward = c.closed && c.oriented && c.signed_volume > 0;
-    if (options.self_intersections) c.self_intersecting_face_pairs = count_self_intersections(mesh);
   }
+  tasks.wait();
+  c.self_intersecting_face_pairs = self_intersections;
   return c;
 }
 

@@ -71,14 +71,14 @@ public:
     std::priority_queue<std::pair<int, int>> big;
     std::vector<int> small;
     const auto schedule = [&](int f) {
-      const int count = static_cast<int>(F_[f].out.size());
+      const int count = F_[f].count;
       if (count >= large)
         big.emplace(count, f);
       else
         small.push_back(f);
     };
     for (int f = 0; f < 4; ++f)
-      if (!F_[f].out.empty()) schedule(f);
+      if (F_[f].count > 0) schedule(f);
     std::vector<int> visible, new_faces;
     std::vector<std::pair<int, int>> horizon; // (visible face, edge slot)
     std::vector<int> start_at(P_.size(), -1), end_at(P_.size(), -1);
@@ -93,8 +93,8 @@ public:
         f0 = small.back();
         small.pop_back();
       }
-      if (!F_[f0].alive || F_[f0].out.empty()) continue;
-      const Outside p = F_[f0].out[static_cast<size_t>(F_[f0].far)];
+      if (!F_[f0].alive || F_[f0].count == 0) continue;
+      const Outside p = nodes_[static_cast<size_t>(F_[f0].far)].q;
       ++stamp;
       seen.resize(F_.size(), 0);
       visible.assign(1, f0);
@@ -142,18 +142,20 @@ public:
       // the old hull contains every point above a visible facet that the new hull does not).
       for (int vf : visible) {
         F_[vf].alive = false;
-        for (const Outside& q : F_[vf].out)
+        for (int k = F_[vf].head; k >= 0; k = nodes_[static_cast<size_t>(k)].next) {
+          const Outside q = nodes_[static_cast<size_t>(k)].q; // push() may move nodes_
           if (q.i != p.i)
             for (int nf : new_faces)
               if (double d; side(nf, q, d) == CGAL::POSITIVE) {
                 push(nf, q, d);
                 break;
               }
-        F_[vf].out.clear();
+        }
+        release(F_[vf]);
       }
       free_.insert(free_.end(), visible.begin(), visible.end()); // reused from the next round on
       for (int nf : new_faces)
-        if (!F_[nf].out.empty()) schedule(nf);
+        if (F_[nf].count > 0) schedule(nf);
     }
     out.clear();
     for (const Face& f : F_)
@@ -172,8 +174,8 @@ private:
     double n[3] = {0, 0, 0}; ///< that cross product in floating point
     double m[3] = {0, 0, 0}; ///< its error bound's weights (see side())
     double a[3] = {0, 0, 0}; ///< v0's coordinates
-    std::vector<Outside> out; ///< outside set: the points strictly above, with their coordinates
-    int far = -1;             ///< the farthest of them (position in out)
+    int head = -1, tail = -1, count = 0; ///< its outside set: a list in nodes_, in insertion order
+    int far = -1;             ///< the farthest point of the outside set (its node)
     double far_d = 0;
     bool alive = true;
   };
@@ -208,9 +210,9 @@ private:
 
   int add_face(int a, int b, int c) {
     const int index = free_.empty() ? static_cast<int>(F_.size()) : free_.back();
-    if (index == static_cast<int>(F_.size()))
+    if (index == static_cast<int>(F_.size())) {
       F_.emplace_back();
-    else
+    } else
       free_.pop_back();
     Face& f = F_[static_cast<size_t>(index)];
     f.v = {a, b, c};
@@ -226,7 +228,8 @@ private:
     f.a[0] = A.x();
     f.a[1] = A.y();
     f.a[2] = A.z();
-    f.out.clear(); // a reused slot keeps its capacity
+    f.head = f.tail = -1;
+    f.count = 0;
     f.far = -1;
     f.far_d = 0;
     f.alive = true;
@@ -234,12 +237,31 @@ private:
   }
 
   void push(int f, const Outside& q, double d) {
+    int node = free_node_;
+    if (node >= 0) {
+      free_node_ = nodes_[static_cast<size_t>(node)].next;
+      nodes_[static_cast<size_t>(node)] = {q, -1};
+    } else {
+      node = static_cast<int>(nodes_.size());
+      nodes_.push_back({q, -1});
+    }
     Face& face = F_[f];
-    if (face.out.empty() || d > face.far_d) {
-      face.far = static_cast<int>(face.out.size());
+    if (face.count == 0 || d > face.far_d) {
+      face.far = node;
       face.far_d = d;
     }
-    face.out.push_back(q);
+    (face.tail >= 0 ? nodes_[static_cast<size_t>(face.tail)].next : face.head) = node;
+    face.tail = node;
+    ++face.count;
+  }
+
+  // Returns the face's outside set to the free list.
+  void release(Face& face) {
+    if (face.head < 0) return;
+    nodes_[static_cast<size_t>(face.tail)].next = free_node_;
+    free_node_ = face.head;
+    face.head = face.tail = -1;
+    face.count = 0;
   }
 
   double dist2(int i, int j) const { return CGAL::to_double(CGAL::squared_distance(P_[i], P_[j])); }
@@ -247,8 +269,11 @@ private:
   bool initial_simplex() {
     const int n = static_cast<int>(P_.size());
     // A hull of h ≤ n vertices has 2h − 4 facets; about as many again are made and freed on the way
-    // (their slots are reused). Reserving avoids regrowing (capped for large clouds).
-    F_.reserve(static_cast<size_t>(std::min(4 * n + 8, 1 << 16)));
+    // (their slots are reused).
+    // Reserved address space costs no memory until used: room for the largest hull of n points (2n − 4
+    // facets) and a round's new facets, so that F_ never regrows (a copy of the whole array each time).
+    F_.reserve(2 * static_cast<size_t>(n) + 1024);
+    nodes_.reserve(static_cast<size_t>(n));
     // Extremes along the axes; the farthest pair of them, the point farthest from their line, the
     // point farthest from the plane of those three.
     int ext[6] = {0, 0, 0, 0, 0, 0};
@@ -328,7 +353,16 @@ private:
   }
 
   const std::vector<Point>& P_;
+  // Faces are plain data. Their outside sets (the points strictly above, with their coordinates) are
+  // lists in one pool of nodes: a point is in one set at a time, so the pool stays near n nodes (per-face
+  // vectors kept every capacity they ever reached, several times n in all on large hulls).
+  struct Node {
+    Outside q;
+    int next;
+  };
   std::vector<Face> F_;
+  std::vector<Node> nodes_;
+  int free_node_ = -1;
   std::vector<int> free_; // removed facets, their slots to reuse
 };
 

@@ -40,6 +40,13 @@ std::string read_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) fail(path, std::string("cannot open for reading: ") + std::strerror(errno));
   std::string data;
+  // One read into a buffer of the file's size (no regrowing copies of a large file); a file that grows
+  // meanwhile is read on by the loop below.
+  const auto expected = fs::file_size(path, ec);
+  if (!ec && expected > 0) {
+    data.resize(static_cast<std::size_t>(expected));
+    data.resize(std::fread(data.data(), 1, data.size(), f.get()));
+  }
   char buffer[1 << 16];
   std::size_t n = 0;
   while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) data.append(buffer, n);

@@ -1,7 +1,6 @@
 // STL reader (ASCII and binary, every facet corner welded by finalize) and writer.
 #include "internal/io_detail.h"
-
-#include <Eigen/Geometry>
+#include "internal/weld.h"
 
 #include <Eigen/Geometry>
 
@@ -95,6 +94,29 @@ ParticleSet read_binary(const std::string& path, std::string_view data, const Re
         fail(path, "binary STL size mismatch: header says " + std::to_string(n) + " triangles (" +
                        std::to_string(needed) + " bytes) but the file has " + std::to_string(size) +
                        " bytes of which the rest is not padding");
+  }
+  if (options.weld_identical && n > 0 && 3 * n <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+    // Read and weld in one pass: STL repeats every shared corner bit for bit, so each corner is looked
+    // up in a hash table of the exact coordinates; the result is finalize()'s (the first occurrence's
+    // coordinates, vertices in order of first occurrence) without the 3n-corner array.
+    internal::ExactWelder welder(static_cast<std::size_t>(n) / 2 + 16); // a closed surface has ~n/2 vertices
+    ParticleSet set(1);
+    Triangles& F = set[0].mesh.F;
+    F.resize(static_cast<Eigen::Index>(n), 3);
+    const char* p = data.data() + header_size;
+    for (std::uint64_t t = 0; t < n; ++t, p += facet_size)
+      for (int c = 0; c < 3; ++c) {
+        double x[3];
+        for (int k = 0; k < 3; ++k) {
+          const float v = load_le<float>(p + 12 + 12 * c + 4 * k);
+          if (!std::isfinite(v))
+            fail(path, "facet " + std::to_string(t) + " vertex " + std::to_string(c) + " has a non-finite coordinate");
+          x[k] = static_cast<double>(v);
+        }
+        F(static_cast<Eigen::Index>(t), c) = welder.insert(x[0], x[1], x[2]);
+      }
+    set[0].mesh.V = Eigen::Map<const Vertices>(welder.points.data(), static_cast<Eigen::Index>(welder.points.size() / 3), 3);
+    return set;
   }
   RawMesh raw;
   raw.V.reserve(9 * n);

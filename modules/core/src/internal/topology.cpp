@@ -8,29 +8,68 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 namespace grainshape::internal {
 
 std::vector<HalfEdge> sorted_half_edges(const Triangles& F) {
+  const auto nf = F.rows();
+  int max_index = -1;
+  bool negative = false;
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      max_index = std::max(max_index, F(f, k));
+      negative = negative || F(f, k) < 0;
+    }
   std::vector<HalfEdge> h;
-  h.reserve(static_cast<size_t>(F.rows()) * 3);
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+  if (negative) { // not a mesh any caller should pass (they validate first); kept correct by sorting
+    h.reserve(static_cast<size_t>(nf) * 3);
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = F(f, k), b = F(f, (k + 1) % 3);
+        if (a != b) h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), k, a < b});
+      }
+    std::sort(h.begin(), h.end(), [](const HalfEdge& x, const HalfEdge& y) {
+      return std::tie(x.lo, x.hi, x.face, x.k) < std::tie(y.lo, y.hi, y.face, y.k);
+    });
+    return h;
+  }
+  // Counting sort by lo (faces visited in order, so each bucket is in (face, k) order), then a stable
+  // insertion sort by hi inside each bucket: a bucket holds a vertex's edges towards higher indices,
+  // a handful, so the whole is linear in the number of faces.
+  std::vector<int> start(static_cast<size_t>(max_index) + 2, 0);
+  for (Eigen::Index f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (a != b) ++start[static_cast<size_t>(std::min(a, b)) + 1];
+    }
+  for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  h.resize(static_cast<size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
       if (a == b) continue;
-      h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), k, a < b});
+      const int lo = std::min(a, b);
+      h[static_cast<size_t>(fill[static_cast<size_t>(lo)]++)] = {lo, std::max(a, b), static_cast<int>(f), k, a < b};
+    }
+  for (size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto first = h.begin() + start[v], last = h.begin() + start[v + 1];
+    if (last - first > 32) { // a high-degree vertex (a fan's apex): no quadratic insertion sort
+      std::stable_sort(first, last, [](const HalfEdge& x, const HalfEdge& y) { return x.hi < y.hi; });
+      continue;
+    }
+    for (auto it = first + (first != last); it < last; ++it) {
+      const HalfEdge x = *it;
+      auto j = it;
+      for (; j > first && (j - 1)->hi > x.hi; --j) *j = *(j - 1);
+      *j = x;
     }
   }
-  std::sort(h.begin(), h.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    if (x.lo != y.lo) return x.lo < y.lo;
-    if (x.hi != y.hi) return x.hi < y.hi;
-    return x.face < y.face;
-  });
   return h;
 }
 
-EdgeSummary summarize_edges(const Triangles& F) {
-  const auto h = sorted_half_edges(F);
+EdgeSummary summarize_edges(const std::vector<HalfEdge>& h) {
   EdgeSummary s;
   for (size_t i = 0; i < h.size();) {
     size_t j = i;
@@ -44,6 +83,8 @@ EdgeSummary summarize_edges(const Triangles& F) {
   }
   return s;
 }
+
+EdgeSummary summarize_edges(const Triangles& F) { return summarize_edges(sorted_half_edges(F)); }
 
 bool is_closed(const Triangles& F) {
   const auto s = summarize_edges(F);

@@ -16,7 +16,8 @@ struct HalfEdge {
   [[nodiscard]] int corner_of(int v) const { return 3 * face + ((v == lo) == forward ? k : (k + 1) % 3); }
 };
 
-/// All half-edges of non-degenerate edges (v_i != v_j), sorted by (lo, hi, face).
+/// All half-edges of non-degenerate edges (v_i != v_j), sorted by (lo, hi, face, k). Linear time (a
+/// counting sort by lo, then each vertex's few edges by hi) when no index is negative.
 std::vector<HalfEdge> sorted_half_edges(const Triangles& F);
 
 struct EdgeSummary {
@@ -27,6 +28,8 @@ struct EdgeSummary {
 };
 
 EdgeSummary summarize_edges(const Triangles& F);
+/// The same from sorted_half_edges(F), for a caller that needs the half-edges too.
+EdgeSummary summarize_edges(const std::vector<HalfEdge>& sorted);
 
 /// Every edge in exactly two faces (orientation not considered).
 bool is_closed(const Triangles& F);

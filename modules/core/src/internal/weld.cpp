@@ -4,19 +4,90 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
-#include <numeric>
-#include <unordered_map>
 
 namespace grainshape::internal {
+
+ExactWelder::ExactWelder(std::size_t expected) {
+  std::size_t size = 16;
+  while (size < 2 * expected) size *= 2;
+  slots_.assign(size, -1);
+  mask_ = size - 1;
+  points.reserve(3 * expected);
+}
+
+void ExactWelder::grow() {
+  std::vector<int> old(2 * slots_.size(), -1);
+  old.swap(slots_);
+  mask_ = slots_.size() - 1;
+  const int n = static_cast<int>(points.size() / 3);
+  for (int i = 0; i < n; ++i) {
+    const double* p = &points[3 * static_cast<std::size_t>(i)];
+    std::size_t s = hash(p[0], p[1], p[2]) & mask_;
+    while (slots_[s] >= 0) s = (s + 1) & mask_;
+    slots_[s] = i;
+  }
+}
+
 namespace {
 
-struct CellHash {
-  size_t operator()(const std::array<std::int64_t, 3>& c) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (auto v : c) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
-    return static_cast<size_t>(h);
+// Open-addressing map from a grid cell to the first representative stored in it (the others follow
+// through `next`).
+class CellTable {
+public:
+  explicit CellTable(std::size_t expected) {
+    std::size_t size = 16;
+    while (size < 2 * expected) size *= 2;
+    keys_.resize(size);
+    head_.assign(size, -1);
+    mask_ = size - 1;
   }
+  /// The head of the cell's list, or -1.
+  int find(const std::array<std::int64_t, 3>& c) const {
+    for (std::size_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
+      if (head_[s] < 0) return -1;
+      if (keys_[s] == c) return head_[s];
+    }
+  }
+  /// Puts i at the head of its cell's list; returns the previous head (-1 when the cell was empty).
+  int push(const std::array<std::int64_t, 3>& c, int i) {
+    std::size_t s = hash(c) & mask_;
+    for (; head_[s] >= 0; s = (s + 1) & mask_)
+      if (keys_[s] == c) {
+        const int previous = head_[s];
+        head_[s] = i;
+        return previous;
+      }
+    keys_[s] = c;
+    head_[s] = i;
+    if (++used_ * 2 > head_.size()) grow();
+    return -1;
+  }
+
+private:
+  static std::size_t hash(const std::array<std::int64_t, 3>& c) {
+    std::uint64_t h = static_cast<std::uint64_t>(c[0]) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ static_cast<std::uint64_t>(c[1])) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 31) ^ static_cast<std::uint64_t>(c[2])) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+  void grow() {
+    std::vector<std::array<std::int64_t, 3>> keys(2 * keys_.size());
+    std::vector<int> head(2 * head_.size(), -1);
+    keys.swap(keys_);
+    head.swap(head_);
+    mask_ = head_.size() - 1;
+    for (std::size_t t = 0; t < head.size(); ++t) {
+      if (head[t] < 0) continue;
+      std::size_t s = hash(keys[t]) & mask_;
+      while (head_[s] >= 0) s = (s + 1) & mask_;
+      keys_[s] = keys[t];
+      head_[s] = head[t];
+    }
+  }
+
+  std::vector<std::array<std::int64_t, 3>> keys_;
+  std::vector<int> head_;
+  std::size_t mask_ = 0, used_ = 0;
 };
 
 } // namespace
@@ -30,40 +101,45 @@ std::vector<int> representatives(const Vertices& V, double tolerance) {
   // Cells are counted from the box corner; a tolerance below ~1e-17 of the extent is no tolerance.
   if (!(tolerance > 1e-17 * extent)) tolerance = 0;
   if (!(tolerance > 0)) {
-    // Bit-identical coordinates: sort indices lexicographically, first index of each run represents it.
-    std::vector<int> order(static_cast<size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    auto less = [&](int a, int b) {
-      for (int k = 0; k < 3; ++k)
-        if (V(a, k) != V(b, k)) return V(a, k) < V(b, k);
-      return a < b;
-    };
-    std::sort(order.begin(), order.end(), less);
-    for (size_t i = 0; i < order.size();) {
-      size_t j = i;
-      while (j < order.size() && V.row(order[j]) == V.row(order[i])) ++j;
-      for (size_t k = i; k < j; ++k) rep[order[k]] = order[i]; // order[i] is the smallest index of the run
-      i = j;
+    ExactWelder welder(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) rep[static_cast<size_t>(i)] = welder.insert(V(i, 0), V(i, 1), V(i, 2));
+    // insert() numbers the distinct points 0, 1, ...; the representative is the first vertex of each.
+    std::vector<int> first(welder.points.size() / 3, -1);
+    for (int i = 0; i < n; ++i) {
+      int& f = first[static_cast<size_t>(rep[static_cast<size_t>(i)])];
+      if (f < 0) f = i;
+      rep[static_cast<size_t>(i)] = f;
     }
     return rep;
   }
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash> grid;
-  grid.reserve(static_cast<size_t>(n));
-  const double inv = 1.0 / tolerance, tol2 = tolerance * tolerance;
+  // Cells of `cell_factor` tolerances: a vertex lies within tolerance of at most one neighbouring cell
+  // per axis, and of none on most axes, so it looks at about 1.25³ ≈ 2 cells instead of 27. A
+  // neighbour is looked at when the vertex is within tolerance of the shared face, with a slack far
+  // above the rounding of the cell coordinate (a few ulps of it), so no vertex within tolerance is
+  // missed and the result is that of a search of every vertex.
+  constexpr double cell_factor = 8;
+  const double inv = 1.0 / (cell_factor * tolerance), tol2 = tolerance * tolerance;
+  CellTable grid(static_cast<std::size_t>(n));
+  std::vector<int> next(static_cast<size_t>(n), -1); // the next representative of the same cell
   for (int i = 0; i < n; ++i) {
     std::array<std::int64_t, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((V(i, k) - lo[k]) * inv));
+    int from[3], to[3];
+    for (int k = 0; k < 3; ++k) {
+      const double u = (V(i, k) - lo[k]) * inv;
+      const double cu = std::floor(u);
+      c[k] = static_cast<std::int64_t>(cu);
+      const double reach = 1.0 / cell_factor + 0.01 + 1e-12 * std::abs(u);
+      from[k] = u - cu <= reach ? -1 : 0;
+      to[k] = cu + 1 - u <= reach ? 1 : 0;
+    }
     int best = i;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == grid.end()) continue;
-          for (int j : it->second)
+    for (int dx = from[0]; dx <= to[0]; ++dx)
+      for (int dy = from[1]; dy <= to[1]; ++dy)
+        for (int dz = from[2]; dz <= to[2]; ++dz)
+          for (int j = grid.find({c[0] + dx, c[1] + dy, c[2] + dz}); j >= 0; j = next[static_cast<size_t>(j)])
             if (j < best && (V.row(i) - V.row(j)).squaredNorm() <= tol2) best = j;
-        }
-    rep[i] = best;
-    if (best == i) grid[c].push_back(i); // only representatives are stored
+    rep[static_cast<size_t>(i)] = best;
+    if (best == i) next[static_cast<size_t>(i)] = grid.push(c, i); // only representatives are stored
   }
   return rep;
 }
