@@ -5,6 +5,7 @@
 find_package(ZLIB REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED) # labels meshed in parallel (src/label_surfaces_streamed.cpp)
 include(${CGAL_MODULES_DIR}/CGAL_Eigen3_support.cmake) # jet fitting needs CGAL_EIGEN3_ENABLED
 
 grainshape_add_module(NAME imaging
@@ -26,4 +27,4 @@ grainshape_add_module(NAME imaging
     src/surface_reconstruction.cpp
     src/internal/raw_data.cpp
     src/internal/slice_reader.cpp
-  PRIVATE_LIBS ZLIB::ZLIB TIFF::TIFF CGAL::CGAL CGAL::Eigen3_support)
+  PRIVATE_LIBS ZLIB::ZLIB TIFF::TIFF TBB::tbb CGAL::CGAL CGAL::Eigen3_support)

@@ -63,7 +63,7 @@ std::vector<internal::HalfEdge> sort_half_edges(const Triangles& F) {
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (a != b) h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), k, a < b});
+      if (a != b) h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b});
     }
   std::sort(h.begin(), h.end(), [](const internal::HalfEdge& x, const internal::HalfEdge& y) {
     return std::tie(x.lo, x.hi, x.face, x.k) < std::tie(y.lo, y.hi, y.face, y.k);

@@ -99,14 +99,16 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
   if (c.finite && options.self_intersections)
     tasks.run([&] { self_intersections = count_self_intersections(mesh); });
 
-  // Edges, boundary, non-manifold and orientation.
-  const auto h = internal::sorted_half_edges(mesh.F);
-  const auto e = internal::summarize_edges(h);
-  c.edges = e.edges;
-  c.boundary_edges = e.boundary;
-  c.non_manifold_edges = e.non_manifold;
-  c.inconsistent_edges = e.inconsistent;
-  c.non_manifold_vertices = count_non_manifold_vertices(mesh.F, mesh.V.rows(), h);
+  // Edges, boundary, non-manifold and orientation (the half-edges freed before the next step).
+  {
+    const auto h = internal::sorted_half_edges(mesh.F);
+    const auto e = internal::summarize_edges(h);
+    c.edges = e.edges;
+    c.boundary_edges = e.boundary;
+    c.non_manifold_edges = e.non_manifold;
+    c.inconsistent_edges = e.inconsistent;
+    c.non_manifold_vertices = count_non_manifold_vertices(mesh.F, mesh.V.rows(), h);
+  }
 
   // Isolated vertices.
   std::vector<char> used(static_cast<size_t>(mesh.V.rows()), 0);
@@ -114,6 +116,7 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
     for (int k = 0; k < 3; ++k) used[mesh.F(f, k)] = 1;
   const auto used_count = std::count(used.begin(), used.end(), 1);
   c.isolated_vertices = c.vertices - used_count;
+  used = {};
 
   // Degenerate faces: repeated index or area below tolerance · diag².
   const double min_area = options.degenerate_area_tolerance * diag * diag;

@@ -172,8 +172,7 @@ private:
     std::array<int, 3> v{};  ///< outward: (v1 − v0) × (v2 − v0) points out of the hull
     std::array<int, 3> nb{}; ///< nb[k]: the facet across edge (v[k], v[k+1])
     double n[3] = {0, 0, 0}; ///< that cross product in floating point
-    double m[3] = {0, 0, 0}; ///< its error bound's weights (see side())
-    double a[3] = {0, 0, 0}; ///< v0's coordinates
+    float m[3] = {0, 0, 0};  ///< its error bound's weights (see side()), rounded up to float
     int head = -1, tail = -1, count = 0; ///< its outside set: a list in nodes_, in insertion order
     int far = -1;             ///< the farthest point of the outside set (its node)
     double far_d = 0;
@@ -189,7 +188,8 @@ private:
   // fl(n·r), a distance scaled by |n|, for the farthest point.
   CGAL::Orientation side(int f, const Outside& q, double& d) const {
     const Face& face = F_[f];
-    const double rx = q.x - face.a[0], ry = q.y - face.a[1], rz = q.z - face.a[2];
+    const Point& a = P_[static_cast<size_t>(face.v[0])];
+    const double rx = q.x - a.x(), ry = q.y - a.y(), rz = q.z - a.z();
     d = face.n[0] * rx + face.n[1] * ry + face.n[2] * rz;
     const double bound = 2e-15 * (face.m[0] * std::abs(rx) + face.m[1] * std::abs(ry) + face.m[2] * std::abs(rz));
     if (bound > 1e-280 && bound < 1e280) {
@@ -222,12 +222,12 @@ private:
     f.n[0] = uy * wz - uz * wy;
     f.n[1] = uz * wx - ux * wz;
     f.n[2] = ux * wy - uy * wx;
-    f.m[0] = std::abs(uy * wz) + std::abs(uz * wy);
-    f.m[1] = std::abs(uz * wx) + std::abs(ux * wz);
-    f.m[2] = std::abs(ux * wy) + std::abs(uy * wx);
-    f.a[0] = A.x();
-    f.a[1] = A.y();
-    f.a[2] = A.z();
+    const double m[3] = {std::abs(uy * wz) + std::abs(uz * wy), std::abs(uz * wx) + std::abs(ux * wz),
+                         std::abs(ux * wy) + std::abs(uy * wx)};
+    for (int k = 0; k < 3; ++k) { // a larger bound only sends more tests to the exact predicate
+      f.m[k] = static_cast<float>(m[k]);
+      if (static_cast<double>(f.m[k]) < m[k]) f.m[k] = std::nextafter(f.m[k], INFINITY);
+    }
     f.head = f.tail = -1;
     f.count = 0;
     f.far = -1;

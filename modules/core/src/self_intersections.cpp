@@ -99,13 +99,60 @@ int orient_filtered(const double* pa, const double* pb, const double* pc, const 
   return 0;
 }
 
-// True when every point of q[0..n) is certainly strictly on one side of the plane through t.
-bool strictly_one_side(const double* const t[3], const double* const* q, int n) {
-  const int s = orient_filtered(t[0], t[1], t[2], q[0]);
+// A face's plane for repeated side tests: n = (t1 − t0) × (t2 − t0) in double and the weights of its
+// error bound, as in convex_hull.cpp's side(): each difference correctly rounded, so
+// |fl(n·r) − n·r| ≤ 8.1 ε Σ M_i |r_i| for r = q − t0 (M_x = |u_y w_z| + |u_z w_y|, ...); outside twice
+// that the sign is certain.
+struct Plane {
+  double n[3], m[3];
+  const double* a; // t0
+  /// The certain sign of orient(t0, t1, t2, q) up to the sign convention (+1 / −1), or 0.
+  int side(const double* q) const {
+    const double rx = q[0] - a[0], ry = q[1] - a[1], rz = q[2] - a[2];
+    const double d = n[0] * rx + n[1] * ry + n[2] * rz;
+    const double bound = 2e-15 * (m[0] * std::abs(rx) + m[1] * std::abs(ry) + m[2] * std::abs(rz));
+    if (!(bound > 1e-280 && bound < 1e280)) return 0;
+    return d > bound ? 1 : d < -bound ? -1 : 0;
+  }
+};
+
+Plane plane_of(const double* const t[3]) {
+  Plane p;
+  const double ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], uz = t[1][2] - t[0][2];
+  const double wx = t[2][0] - t[0][0], wy = t[2][1] - t[0][1], wz = t[2][2] - t[0][2];
+  p.n[0] = uy * wz - uz * wy;
+  p.n[1] = uz * wx - ux * wz;
+  p.n[2] = ux * wy - uy * wx;
+  p.m[0] = std::abs(uy * wz) + std::abs(uz * wy);
+  p.m[1] = std::abs(uz * wx) + std::abs(ux * wz);
+  p.m[2] = std::abs(ux * wy) + std::abs(uy * wx);
+  p.a = t[0];
+  return p;
+}
+
+// True when every point of q[0..n) is certainly strictly on one side of the plane.
+bool strictly_one_side(const Plane& t, const double* const* q, int n) {
+  const int s = t.side(q[0]);
   if (s == 0) return false;
   for (int i = 1; i < n; ++i)
-    if (orient_filtered(t[0], t[1], t[2], q[i]) != s) return false;
+    if (t.side(q[i]) != s) return false;
   return true;
+}
+
+// True when segment pq certainly misses triangle t (plane pt): both ends strictly on one side of its
+// plane, or the line through p and q passing certainly outside one of its edges (the signs of
+// orient3d(p, q, t_i, t_j) over the three edges are not all equal: some certainly positive, some
+// certainly negative).
+bool segment_misses(const double* const t[3], const Plane& pt, const double* p, const double* q) {
+  const int sp = pt.side(p);
+  if (sp != 0 && sp == pt.side(q)) return true;
+  bool positive = false, negative = false;
+  for (int i = 0; i < 3; ++i) {
+    const int e = orient_filtered(p, q, t[i], t[(i + 1) % 3]);
+    positive = positive || e > 0;
+    negative = negative || e < 0;
+  }
+  return positive && negative;
 }
 
 bool pair_intersects(const Mesh& m, int f, int g) {
@@ -122,20 +169,26 @@ bool pair_intersects(const Mesh& m, int f, int g) {
   if (shared >= 3) return false;
   const double* A[3] = {&m.V(a[0], 0), &m.V(a[1], 0), &m.V(a[2], 0)};
   const double* B[3] = {&m.V(b[0], 0), &m.V(b[1], 0), &m.V(b[2], 0)};
+  const Plane pa = plane_of(A), pb = plane_of(B);
   if (shared == 0) {
-    // Disjoint when one triangle lies strictly on one side of the other's plane.
-    if (strictly_one_side(A, B, 3) || strictly_one_side(B, A, 3)) return false;
+    // Disjoint when one triangle lies strictly on one side of the other's plane, or (two triangles that
+    // are not coplanar meet only where an edge of one meets the other) when every edge misses.
+    if (strictly_one_side(pa, B, 3) || strictly_one_side(pb, A, 3)) return false;
+    bool miss = true;
+    for (int i = 0; i < 3 && miss; ++i)
+      miss = segment_misses(B, pb, A[i], A[(i + 1) % 3]) && segment_misses(A, pa, B[i], B[(i + 1) % 3]);
+    if (miss) return false;
   } else if (shared == 1) {
-    // The edges opposite the shared vertex: each strictly off the other face's plane misses it.
-    const double* ea[2] = {A[(ia + 1) % 3], A[(ia + 2) % 3]};
-    const double* eb[2] = {B[(ib + 1) % 3], B[(ib + 2) % 3]};
-    if (strictly_one_side(B, ea, 2) && strictly_one_side(A, eb, 2)) return false;
+    // The edges opposite the shared vertex: the faces meet elsewhere iff one of them meets the other face.
+    if (segment_misses(B, pb, A[(ia + 1) % 3], A[(ia + 2) % 3]) &&
+        segment_misses(A, pa, B[(ib + 1) % 3], B[(ib + 2) % 3]))
+      return false;
   } else {
     // Not coplanar: no overlap. The opposite vertex of g against f's plane.
     int q = -1;
     for (int j = 0; j < 3; ++j)
       if (b[j] != a[0] && b[j] != a[1] && b[j] != a[2]) q = j;
-    if (orient_filtered(A[0], A[1], A[2], B[q]) != 0) return false;
+    if (pa.side(B[q]) != 0) return false;
   }
   return pair_intersects_exact(m, f, g);
 }
@@ -194,14 +247,17 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
   for (int a = 0; a < 3; ++a) cell = std::max(cell, (hi[a] - lo[a]) / 1048000.0);
   if (!(cell > 0) || !std::isfinite(cell)) cell = 1; // every box a point: one cell
   const double inv = 1.0 / cell;
-  const auto cell_of = [&](double x, int a) { return static_cast<std::int64_t>(std::floor((x - lo[a]) * inv)); };
+  // x >= lo[a] for every box coordinate, so truncation is the floor.
+  const auto cell_of = [&](double x, int a) { return static_cast<std::int64_t>((x - lo[a]) * inv); };
   constexpr int max_cells = 27; // boxes spanning more go to box_intersection_d
   std::vector<int> small, large;
+  std::vector<std::uint8_t> single(static_cast<size_t>(nf), 0); // the face's box is in one cell
   for (int f : faces) {
     const FaceBox& b = box[static_cast<size_t>(f)];
     std::int64_t n = 1;
     for (int a = 0; a < 3; ++a) n *= cell_of(b.hi[a], a) - cell_of(b.lo[a], a) + 1;
     (n <= max_cells ? small : large).push_back(f);
+    single[static_cast<size_t>(f)] = n == 1;
   }
   faces.clear();
   faces.shrink_to_fit();
@@ -227,14 +283,16 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
   std::vector<std::uint32_t> start(buckets + 1, 0);
   for (int f : small) for_each_cell(f, [&](std::uint64_t key) { ++start[bucket_of(key) + 1]; });
   for (std::size_t i = 1; i <= buckets; ++i) start[i] += start[i - 1];
-  struct Entry {
-    std::uint64_t key;
-    int face;
-  };
-  std::vector<Entry> entry(start[buckets]);
+  std::vector<std::uint64_t> entry_key(start[buckets]);
+  std::vector<int> entry_face(start[buckets]);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (int f : small) for_each_cell(f, [&](std::uint64_t key) { entry[fill[bucket_of(key)]++] = {key, f}; });
+    for (int f : small)
+      for_each_cell(f, [&](std::uint64_t key) {
+        const std::uint32_t e = fill[bucket_of(key)]++;
+        entry_key[e] = key;
+        entry_face[e] = f;
+      });
   }
   // A grid suits faces of similar size. Where many faces crowd into one cell (small faces clustered
   // among large ones) the pairs per cell grow quadratically: then all go to box_intersection_d.
@@ -243,8 +301,9 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
     const double k = static_cast<double>(start[bk + 1] - start[bk]);
     pairs += k * (k - 1) / 2;
   }
-  if (pairs > 64.0 * static_cast<double>(entry.size()) + 1e6) {
-    entry.clear();
+  if (pairs > 64.0 * static_cast<double>(entry_key.size()) + 1e6) {
+    entry_key.clear();
+    entry_face.clear();
     large.insert(large.end(), small.begin(), small.end());
     small.clear();
   }
@@ -260,20 +319,23 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
         for (std::size_t bk = r.begin(); bk != r.end(); ++bk)
           for (std::uint32_t i = start[bk]; i < start[bk + 1]; ++i)
             for (std::uint32_t j = i + 1; j < start[bk + 1]; ++j) {
-              const Entry &x = entry[i], &y = entry[j];
-              if (x.key != y.key || !overlap(x.face, y.face)) continue;
-              // Count the pair only in the cell of the lower corner of the boxes' intersection.
-              const FaceBox &a = box[static_cast<size_t>(x.face)], &b = box[static_cast<size_t>(y.face)];
-              if (key_of(cell_of(std::max(a.lo[0], b.lo[0]), 0), cell_of(std::max(a.lo[1], b.lo[1]), 1),
-                         cell_of(std::max(a.lo[2], b.lo[2]), 2)) != x.key)
+              const std::uint64_t key = entry_key[i];
+              const int f = entry_face[i], g = entry_face[j];
+              if (key != entry_key[j] || !overlap(f, g)) continue;
+              // Count the pair only in the cell of the lower corner of the boxes' intersection (a pair
+              // with a box in a single cell meets in that cell only).
+              const FaceBox &a = box[static_cast<size_t>(f)], &b = box[static_cast<size_t>(g)];
+              if (!single[static_cast<size_t>(f)] && !single[static_cast<size_t>(g)] &&
+                  key_of(cell_of(std::max(a.lo[0], b.lo[0]), 0), cell_of(std::max(a.lo[1], b.lo[1]), 1),
+                         cell_of(std::max(a.lo[2], b.lo[2]), 2)) != key)
                 continue;
-              if (pair_intersects(mesh, x.face, y.face)) ++sum;
+              if (pair_intersects(mesh, f, g)) ++sum;
             }
         return sum;
       },
       [](std::int64_t a, std::int64_t b) { return a + b; });
-  entry.clear();
-  entry.shrink_to_fit();
+  entry_key = {};
+  entry_face = {};
 
   if (!large.empty()) {
     const auto to_box = [&](int f) {

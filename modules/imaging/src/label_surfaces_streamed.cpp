@@ -5,6 +5,8 @@
 #include "internal/label_mesher.h"
 #include "internal/slice_reader.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <unordered_map>
 
@@ -107,7 +109,7 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
   std::stable_sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
     return boxes[a].lo[2] < boxes[b].lo[2];
   });
-  std::vector<std::size_t> active;
+  std::vector<std::size_t> active, closing;
   std::size_t next_open = 0, open_bytes = 0;
   const double voxel = header.voxel_size.prod();
   reader = internal::open_slice_reader(path);
@@ -138,13 +140,14 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
           *dst = l == own ? 1 : l == options.background ? 0 : 2;
         }
     }
-    for (std::size_t a = 0; a < active.size();) {
-      OpenBox& ob = boxes[active[a]];
-      if (ob.hi[2] != k) {
-        ++a;
-        continue;
-      }
-      LabelSurface& surface = result.surfaces[active[a]];
+    // The boxes whose last slice this was are meshed in parallel (each into its own result slot, so the
+    // output is that of a serial run) and then released.
+    closing.clear();
+    for (std::size_t b : active)
+      if (boxes[b].hi[2] == k) closing.push_back(b);
+    tbb::parallel_for(std::size_t{0}, closing.size(), [&](std::size_t c) {
+      const OpenBox& ob = boxes[closing[c]];
+      LabelSurface& surface = result.surfaces[closing[c]];
       surface.statistics = ob.stats;
       surface.voxel_volume = static_cast<double>(ob.stats.voxel_count) * voxel;
       surface.mesh = internal::mesh_label_box(ob.grid, ob.lo, 1, 0, ob.stats.box_min, ob.stats.box_max,
@@ -152,6 +155,13 @@ StreamedLabelSurfaceResult label_surfaces_streamed(const std::string& path, cons
       surface.method = options.surface.method;
       surface.under_resolved = ob.stats.voxel_count < under_resolved_voxels;
       surface.mesh_volume = signed_volume(surface.mesh);
+    });
+    for (std::size_t a = 0; a < active.size();) {
+      OpenBox& ob = boxes[active[a]];
+      if (ob.hi[2] != k) {
+        ++a;
+        continue;
+      }
       open_bytes -= ob.grid.labels.size();
       ob.grid.labels.clear();
       ob.open = false;

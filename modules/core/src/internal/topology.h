@@ -11,8 +11,8 @@ namespace grainshape::internal {
 struct HalfEdge {
   int lo, hi;
   int face;
-  int k;        // the edge runs from corner k to corner (k+1)%3 of the face
-  bool forward; // lo → hi
+  std::int8_t k; // the edge runs from corner k to corner (k+1)%3 of the face
+  bool forward;  // lo → hi
   [[nodiscard]] int corner_of(int v) const { return 3 * face + ((v == lo) == forward ? k : (k + 1) % 3); }
 };
 

@@ -30,14 +30,15 @@ void ExactWelder::grow() {
 
 namespace {
 
-// Open-addressing map from a grid cell to the first representative stored in it (the others follow
-// through `next`).
+// Open-addressing map from a grid cell to the latest representative stored in it (the others follow
+// through `next`). A slot holds only that vertex's index: the cell is recomputed from the vertex by
+// `cell_of`, the same arithmetic that placed it, which keeps the table at 4 bytes a slot.
+template <class CellOf>
 class CellTable {
 public:
-  explicit CellTable(std::size_t expected) {
+  CellTable(std::size_t expected, CellOf cell_of) : cell_of_(cell_of) {
     std::size_t size = 16;
     while (size < 2 * expected) size *= 2;
-    keys_.resize(size);
     head_.assign(size, -1);
     mask_ = size - 1;
   }
@@ -45,19 +46,19 @@ public:
   int find(const std::array<std::int64_t, 3>& c) const {
     for (std::size_t s = hash(c) & mask_;; s = (s + 1) & mask_) {
       if (head_[s] < 0) return -1;
-      if (keys_[s] == c) return head_[s];
+      if (cell_of_(head_[s]) == c) return head_[s];
     }
   }
-  /// Puts i at the head of its cell's list; returns the previous head (-1 when the cell was empty).
+  /// Puts i (in cell c) at the head of its cell's list; returns the previous head (-1 when the cell was
+  /// empty).
   int push(const std::array<std::int64_t, 3>& c, int i) {
     std::size_t s = hash(c) & mask_;
     for (; head_[s] >= 0; s = (s + 1) & mask_)
-      if (keys_[s] == c) {
+      if (cell_of_(head_[s]) == c) {
         const int previous = head_[s];
         head_[s] = i;
         return previous;
       }
-    keys_[s] = c;
     head_[s] = i;
     if (++used_ * 2 > head_.size()) grow();
     return -1;
@@ -71,21 +72,18 @@ private:
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
   void grow() {
-    std::vector<std::array<std::int64_t, 3>> keys(2 * keys_.size());
     std::vector<int> head(2 * head_.size(), -1);
-    keys.swap(keys_);
     head.swap(head_);
     mask_ = head_.size() - 1;
-    for (std::size_t t = 0; t < head.size(); ++t) {
-      if (head[t] < 0) continue;
-      std::size_t s = hash(keys[t]) & mask_;
+    for (int i : head) {
+      if (i < 0) continue;
+      std::size_t s = hash(cell_of_(i)) & mask_;
       while (head_[s] >= 0) s = (s + 1) & mask_;
-      keys_[s] = keys[t];
-      head_[s] = head[t];
+      head_[s] = i;
     }
   }
 
-  std::vector<std::array<std::int64_t, 3>> keys_;
+  CellOf cell_of_;
   std::vector<int> head_;
   std::size_t mask_ = 0, used_ = 0;
 };
@@ -119,15 +117,19 @@ std::vector<int> representatives(const Vertices& V, double tolerance) {
   // missed and the result is that of a search of every vertex.
   constexpr double cell_factor = 8;
   const double inv = 1.0 / (cell_factor * tolerance), tol2 = tolerance * tolerance;
-  CellTable grid(static_cast<std::size_t>(n));
+  const auto cell_of = [&](int i) {
+    std::array<std::int64_t, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = static_cast<std::int64_t>(std::floor((V(i, k) - lo[k]) * inv));
+    return c;
+  };
+  CellTable<decltype(cell_of)> grid(static_cast<std::size_t>(n), cell_of);
   std::vector<int> next(static_cast<size_t>(n), -1); // the next representative of the same cell
   for (int i = 0; i < n; ++i) {
-    std::array<std::int64_t, 3> c;
+    const std::array<std::int64_t, 3> c = cell_of(i);
     int from[3], to[3];
     for (int k = 0; k < 3; ++k) {
       const double u = (V(i, k) - lo[k]) * inv;
-      const double cu = std::floor(u);
-      c[k] = static_cast<std::int64_t>(cu);
+      const double cu = static_cast<double>(c[k]);
       const double reach = 1.0 / cell_factor + 0.01 + 1e-12 * std::abs(u);
       from[k] = u - cu <= reach ? -1 : 0;
       to[k] = cu + 1 - u <= reach ? 1 : 0;
