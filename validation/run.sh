@@ -32,4 +32,13 @@ fi
 [ -x "$build/validation/fidelity_sweep" ] && "$build/validation/fidelity_sweep" "$here/results" "$here/../../shared/data"
 [ -x "$build/validation/far_from_origin" ] && "$build/validation/far_from_origin" > "$here/results/far_from_origin.csv"
 [ -x "$build/validation/extreme_shapes" ] && "$build/validation/extreme_shapes" > "$here/results/extreme_shapes.csv"
+if [ -x "$build/validation/throughput" ]; then
+  # Stage times against faces beside CGAL, Open3D and skimage, on generated inputs (65 MB STL, 54 MB image).
+  tp=$(mktemp -d)
+  "$build/validation/throughput_inputs" "$tp"
+  "$build/validation/throughput" "$here/results/throughput.csv" "$tp" --image "$tp/grains_300.mhd" --shared "$here/../../shared/data"
+  /usr/bin/python3 "$here/throughput_peers.py" "$here/results/throughput.csv" "$tp" --shared "$here/../../shared/data" --image "$tp/grains_300.mhd"
+  /usr/bin/python3 "$here/plot_throughput.py" > /dev/null
+  rm -rf "$tp"
+fi
 /usr/bin/python3 "$here/plot.py"

@@ -109,7 +109,8 @@ void mesh_file(const std::string& path, const std::string& name, const char* kin
   if (static_cast<std::int64_t>(pairs.size()) != ours)
     std::fprintf(stderr, "%s: self-intersecting pairs: grainshape %lld, CGAL %zu\n", name.c_str(),
                  static_cast<long long>(ours), pairs.size());
-  if (closed) row(name, kind, nf, "mass_properties", "cgal", best_of(runs, [&] { (void)PMP::volume(sm); }));
+  volatile double sink = 0; // keeps the volume from being optimised away
+  if (closed) row(name, kind, nf, "mass_properties", "cgal", best_of(runs, [&] { sink = sink + PMP::volume(sm); }));
   std::vector<K::Point_3> pts(sm.points().begin(), sm.points().end());
   row(name, kind, nf, "hull", "cgal", best_of(runs, [&] {
         SurfaceMesh hull;

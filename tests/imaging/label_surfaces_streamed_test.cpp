@@ -272,3 +272,19 @@ TEST_CASE("shared images: streamed equals in memory", "[imaging][streamed][share
   require_same(shared_images() + "SegmentedImage.mhd", {}, {});
   require_same(shared_images() + "SegmentedImage.tif", {}, {});
 }
+
+TEST_CASE("labels that end on one slice, meshed in parallel, equal the serial in-memory meshes", "[imaging][streamed]") {
+  // A 5 x 5 x 2 lattice of balls of different radii: the 25 labels of each layer end on the same slice,
+  // so they are meshed together (label_surfaces_streamed.cpp); the order and bits must be the serial ones.
+  LabelImage im = test::make_image({60, 60, 26}, {1, 1, 1}, [](const Eigen::Vector3d& p) -> std::uint32_t {
+    const Eigen::Vector3d q = p + Eigen::Vector3d(30, 30, 13); // voxel coordinates of the corner origin
+    const int i = static_cast<int>(q.x() / 12), j = static_cast<int>(q.y() / 12), k = static_cast<int>(q.z() / 13);
+    if (i > 4 || j > 4 || k > 1) return 0;
+    const Eigen::Vector3d c(12 * i + 6, 12 * j + 6, 13 * k + 6);
+    return (q - c).norm() <= 3.5 + 0.4 * ((i + 2 * j) % 5) ? static_cast<std::uint32_t>(1 + i + 5 * j + 25 * k) : 0;
+  });
+  const fs::path path = scratch() / "lattice.mhd";
+  write_metaimage(path.string(), im);
+  REQUIRE(label_surfaces(im).surfaces.size() == 50);
+  require_same(path.string(), {}, {});
+}

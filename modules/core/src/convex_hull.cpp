@@ -94,7 +94,7 @@ public:
         small.pop_back();
       }
       if (!F_[f0].alive || F_[f0].count == 0) continue;
-      const Outside p = nodes_[static_cast<size_t>(F_[f0].far)].q;
+      const Outside p = nodes_[static_cast<size_t>(F_[f0].far)];
       ++stamp;
       seen.resize(F_.size(), 0);
       visible.assign(1, f0);
@@ -143,7 +143,7 @@ public:
       for (int vf : visible) {
         F_[vf].alive = false;
         for (int k = F_[vf].head; k >= 0; k = nodes_[static_cast<size_t>(k)].next) {
-          const Outside q = nodes_[static_cast<size_t>(k)].q; // push() may move nodes_
+          const Outside q = nodes_[static_cast<size_t>(k)]; // push() may move nodes_
           if (q.i != p.i)
             for (int nf : new_faces)
               if (double d; side(nf, q, d) == CGAL::POSITIVE) {
@@ -166,7 +166,8 @@ public:
 private:
   struct Outside {
     double x, y, z;
-    int i; ///< index into P
+    int i;         ///< index into P
+    int next = -1; ///< in nodes_: the next point of the same outside set (in the padding of the above)
   };
   struct Face {
     std::array<int, 3> v{};  ///< outward: (v1 − v0) × (v2 − v0) points out of the hull
@@ -240,10 +241,12 @@ private:
     int node = free_node_;
     if (node >= 0) {
       free_node_ = nodes_[static_cast<size_t>(node)].next;
-      nodes_[static_cast<size_t>(node)] = {q, -1};
+      nodes_[static_cast<size_t>(node)] = q;
+      nodes_[static_cast<size_t>(node)].next = -1;
     } else {
       node = static_cast<int>(nodes_.size());
-      nodes_.push_back({q, -1});
+      nodes_.push_back(q);
+      nodes_.back().next = -1;
     }
     Face& face = F_[f];
     if (face.count == 0 || d > face.far_d) {
@@ -356,12 +359,8 @@ private:
   // Faces are plain data. Their outside sets (the points strictly above, with their coordinates) are
   // lists in one pool of nodes: a point is in one set at a time, so the pool stays near n nodes (per-face
   // vectors kept every capacity they ever reached, several times n in all on large hulls).
-  struct Node {
-    Outside q;
-    int next;
-  };
   std::vector<Face> F_;
-  std::vector<Node> nodes_;
+  std::vector<Outside> nodes_;
   int free_node_ = -1;
   std::vector<int> free_; // removed facets, their slots to reuse
 };
