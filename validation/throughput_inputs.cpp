@@ -75,9 +75,10 @@ void write_image(const std::string& path, int n, int grains) {
         for (int x = 0; x < cell; ++x) {
           const Eigen::Vector3d p = R.transpose() * (Eigen::Vector3d(x, y, z) - centre); // body frame
           if ((p[0] / a) * (p[0] / a) + (p[1] / b) * (p[1] / b) + (p[2] / cc) * (p[2] / cc) > 1) continue;
-          const std::size_t idx = static_cast<std::size_t>(ci * cell + x) +
-                                  static_cast<std::size_t>(n) * (static_cast<std::size_t>(cj * cell + y) +
-                                                                 static_cast<std::size_t>(n) * static_cast<std::size_t>(ck * cell + z));
+          const std::size_t idx =
+              static_cast<std::size_t>(ci * cell + x) +
+              static_cast<std::size_t>(n) * (static_cast<std::size_t>(cj * cell + y) +
+                                             static_cast<std::size_t>(n) * static_cast<std::size_t>(ck * cell + z));
           image.labels[idx] = static_cast<std::uint32_t>(g + 1);
         }
   }

@@ -79,7 +79,8 @@ TEST_CASE("grid broad phase: every intersecting pair once", "[checks][self_inter
       m.V.row(nv + 3 * i) << 0, 0, z;
       m.V.row(nv + 3 * i + 1) << 1, 0, z;
       m.V.row(nv + 3 * i + 2) << 0, 1, z;
-      m.F.row(nf + i) << static_cast<int>(nv + 3 * i), static_cast<int>(nv + 3 * i + 1), static_cast<int>(nv + 3 * i + 2);
+      m.F.row(nf + i) << static_cast<int>(nv + 3 * i), static_cast<int>(nv + 3 * i + 1),
+          static_cast<int>(nv + 3 * i + 2);
     }
     const auto p = nv + 3 * k;
     m.V.row(p) << 0.2, 0.2, -1;

@@ -63,7 +63,8 @@ std::vector<internal::HalfEdge> sort_half_edges(const Triangles& F) {
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (a != b) h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b});
+      if (a != b)
+        h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b});
     }
   std::sort(h.begin(), h.end(), [](const internal::HalfEdge& x, const internal::HalfEdge& y) {
     return std::tie(x.lo, x.hi, x.face, x.k) < std::tie(y.lo, y.hi, y.face, y.k);
@@ -71,7 +72,8 @@ std::vector<internal::HalfEdge> sort_half_edges(const Triangles& F) {
   return h;
 }
 
-bool same(const std::vector<internal::HalfEdge>& a, const std::vector<internal::HalfEdge>& b) {
+template <class A, class B>
+bool same(const A& a, const B& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
     if (a[i].lo != b[i].lo || a[i].hi != b[i].hi || a[i].face != b[i].face || a[i].k != b[i].k ||
@@ -139,9 +141,9 @@ TEST_CASE("check_mesh counts duplicate vertices within tolerance like the defini
   Mesh m = icosphere(1, 2);
   const auto nv = m.V.rows();
   m.V.conservativeResize(nv + 3, 3);
-  m.V.row(nv) = m.V.row(5) * (1 + 1e-14);     // within 1e-12 of the diagonal
-  m.V.row(nv + 1) = m.V.row(7) * (1 + 1e-9);  // not
-  m.V.row(nv + 2) = m.V.row(5);               // exactly
+  m.V.row(nv) = m.V.row(5) * (1 + 1e-14);    // within 1e-12 of the diagonal
+  m.V.row(nv + 1) = m.V.row(7) * (1 + 1e-9); // not
+  m.V.row(nv + 2) = m.V.row(5);              // exactly
   REQUIRE(check_mesh(m).duplicate_vertices == 2);
 }
 

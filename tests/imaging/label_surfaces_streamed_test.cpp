@@ -273,7 +273,8 @@ TEST_CASE("shared images: streamed equals in memory", "[imaging][streamed][share
   require_same(shared_images() + "SegmentedImage.tif", {}, {});
 }
 
-TEST_CASE("labels that end on one slice, meshed in parallel, equal the serial in-memory meshes", "[imaging][streamed]") {
+TEST_CASE("labels that end on one slice, meshed in parallel, equal the serial in-memory meshes",
+          "[imaging][streamed]") {
   // A 5 x 5 x 2 lattice of balls of different radii: the 25 labels of each layer end on the same slice,
   // so they are meshed together (label_surfaces_streamed.cpp); the order and bits must be the serial ones.
   LabelImage im = test::make_image({60, 60, 26}, {1, 1, 1}, [](const Eigen::Vector3d& p) -> std::uint32_t {

@@ -6,11 +6,11 @@
 #include "internal/weld.h"
 
 #include <Eigen/Geometry>
-#include <tbb/task_group.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <tbb/task_group.h>
 #include <vector>
 
 namespace grainshape {
@@ -20,7 +20,8 @@ using internal::find_root;
 
 // A vertex is non-manifold when its incident faces form more than one edge-connected fan.
 // Union-find over corners (face, vertex): corners of one vertex in faces sharing an edge at it are joined.
-std::int64_t count_non_manifold_vertices(const Triangles& F, Eigen::Index nv, const std::vector<internal::HalfEdge>& h) {
+std::int64_t count_non_manifold_vertices(const Triangles& F, Eigen::Index nv,
+                                         const internal::HugeVector<internal::HalfEdge>& h) {
   const auto nf = F.rows();
   std::vector<int> parent(static_cast<size_t>(3 * nf));
   std::iota(parent.begin(), parent.end(), 0);
@@ -55,7 +56,7 @@ std::int64_t count_non_manifold_vertices(const Triangles& F, Eigen::Index nv, co
 std::int64_t count_duplicate_faces(const Triangles& F, Eigen::Index nv) {
   const auto nf = F.rows();
   std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
-  std::vector<std::array<int, 3>> key(static_cast<size_t>(nf));
+  internal::HugeVector<std::array<int, 3>> key(static_cast<size_t>(nf));
   for (Eigen::Index f = 0; f < nf; ++f) {
     auto& t = key[static_cast<size_t>(f)];
     t = {F(f, 0), F(f, 1), F(f, 2)};
@@ -63,7 +64,7 @@ std::int64_t count_duplicate_faces(const Triangles& F, Eigen::Index nv) {
     ++start[static_cast<size_t>(t[0]) + 1];
   }
   for (size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
-  std::vector<std::pair<int, int>> rest(static_cast<size_t>(nf));
+  internal::HugeVector<std::pair<int, int>> rest(static_cast<size_t>(nf));
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (const auto& t : key) rest[static_cast<size_t>(fill[static_cast<size_t>(t[0])]++)] = {t[1], t[2]};
   std::int64_t duplicates = 0;
@@ -96,8 +97,7 @@ MeshCheck check_mesh(const Mesh& mesh, const CheckOptions& options) {
   // The self-intersection test, the costliest check, runs beside the others (it reads the mesh only).
   tbb::task_group tasks;
   std::int64_t self_intersections = -1;
-  if (c.finite && options.self_intersections)
-    tasks.run([&] { self_intersections = count_self_intersections(mesh); });
+  if (c.finite && options.self_intersections) tasks.run([&] { self_intersections = count_self_intersections(mesh); });
 
   // Edges, boundary, non-manifold and orientation (the half-edges freed before the next step).
   {

@@ -5,6 +5,7 @@
 
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
+#include "grainshape/support/huge_page_allocator.h"
 #include "internal/topology.h"
 #include "internal/validate.h"
 
@@ -29,18 +30,32 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 
+// The input points as CGAL points, made on access (the hull of a large mesh then needs no copy of them).
+class PointView {
+public:
+  explicit PointView(const Vertices& V) : V_(&V) {}
+  Point operator[](size_t i) const {
+    const auto r = static_cast<Eigen::Index>(i);
+    return {(*V_)(r, 0), (*V_)(r, 1), (*V_)(r, 2)};
+  }
+  [[nodiscard]] size_t size() const { return static_cast<size_t>(V_->rows()); }
+
+private:
+  const Vertices* V_;
+};
+
 // True when the points span 3-D (exact orientation test).
-bool spans_3d(const std::vector<Point>& P) {
+bool spans_3d(const PointView& P) {
   if (P.size() < 4) return false;
-  const Point& a = P[0];
+  const Point a = P[0];
   size_t i = 1;
   while (i < P.size() && P[i] == a) ++i;
   if (i == P.size()) return false;
-  const Point& b = P[i];
+  const Point b = P[i];
   size_t j = i + 1;
   while (j < P.size() && CGAL::collinear(a, b, P[j])) ++j;
   if (j == P.size()) return false;
-  const Point& c = P[j];
+  const Point c = P[j];
   for (size_t k = j + 1; k < P.size(); ++k)
     if (CGAL::orientation(a, b, c, P[k]) != CGAL::COPLANAR) return true;
   return false;
@@ -59,11 +74,11 @@ bool spans_3d(const std::vector<Point>& P) {
 // CGAL::convex_hull_3).
 class Quickhull {
 public:
-  explicit Quickhull(const std::vector<Point>& P) : P_(P) {}
+  explicit Quickhull(const PointView& P) : P_(P) {}
 
   /// Hull facets as outward triangles of indices into P; false when no initial tetrahedron exists or
   /// a horizon is not a simple cycle (the caller then runs CGAL::convex_hull_3).
-  bool run(std::vector<std::array<int, 3>>& out) {
+  bool run(internal::HugeVector<std::array<int, 3>>& out) {
     if (!initial_simplex()) return false;
     // Facets with large outside sets first, largest first (the size is fixed when a facet is made):
     // that discards interior points early; the rest last in, first out, which keeps the work local.
@@ -175,7 +190,7 @@ private:
     double n[3] = {0, 0, 0}; ///< that cross product in floating point
     float m[3] = {0, 0, 0};  ///< its error bound's weights (see side()), rounded up to float
     int head = -1, tail = -1, count = 0; ///< its outside set: a list in nodes_, in insertion order
-    int far = -1;             ///< the farthest point of the outside set (its node)
+    int far = -1;                        ///< the farthest point of the outside set (its node)
     double far_d = 0;
     bool alive = true;
   };
@@ -189,7 +204,7 @@ private:
   // fl(n·r), a distance scaled by |n|, for the farthest point.
   CGAL::Orientation side(int f, const Outside& q, double& d) const {
     const Face& face = F_[f];
-    const Point& a = P_[static_cast<size_t>(face.v[0])];
+    const Point a = P_[static_cast<size_t>(face.v[0])];
     const double rx = q.x - a.x(), ry = q.y - a.y(), rz = q.z - a.z();
     d = face.n[0] * rx + face.n[1] * ry + face.n[2] * rz;
     const double bound = 2e-15 * (face.m[0] * std::abs(rx) + face.m[1] * std::abs(ry) + face.m[2] * std::abs(rz));
@@ -205,19 +220,19 @@ private:
     return side(f, q, d);
   }
   Outside outside(int i) const {
-    const Point& Q = P_[static_cast<size_t>(i)];
+    const Point Q = P_[static_cast<size_t>(i)];
     return {Q.x(), Q.y(), Q.z(), i};
   }
 
   int add_face(int a, int b, int c) {
     const int index = free_.empty() ? static_cast<int>(F_.size()) : free_.back();
-    if (index == static_cast<int>(F_.size())) {
+    if (index == static_cast<int>(F_.size()))
       F_.emplace_back();
-    } else
+    else
       free_.pop_back();
     Face& f = F_[static_cast<size_t>(index)];
     f.v = {a, b, c};
-    const Point &A = P_[a], &B = P_[b], &C = P_[c];
+    const Point A = P_[static_cast<size_t>(a)], B = P_[static_cast<size_t>(b)], C = P_[static_cast<size_t>(c)];
     const double ux = B.x() - A.x(), uy = B.y() - A.y(), uz = B.z() - A.z();
     const double wx = C.x() - A.x(), wy = C.y() - A.y(), wz = C.z() - A.z();
     f.n[0] = uy * wz - uz * wy;
@@ -355,19 +370,20 @@ private:
     return true;
   }
 
-  const std::vector<Point>& P_;
+  PointView P_;
   // Faces are plain data. Their outside sets (the points strictly above, with their coordinates) are
   // lists in one pool of nodes: a point is in one set at a time, so the pool stays near n nodes (per-face
   // vectors kept every capacity they ever reached, several times n in all on large hulls).
-  std::vector<Face> F_;
-  std::vector<Outside> nodes_;
+  internal::HugeVector<Face> F_;
+  internal::HugeVector<Outside> nodes_;
   int free_node_ = -1;
   std::vector<int> free_; // removed facets, their slots to reuse
 };
 
 // Canonical hull from points and outward triangles indexing them (unused points ignored): vertices in
 // lexicographic order, each face rotated to start at its smallest index (orientation kept), faces sorted.
-ConvexHull canonical_hull(const std::vector<Point>& P, std::vector<std::array<int, 3>> faces) {
+template <class Points>
+ConvexHull canonical_hull(const Points& P, internal::HugeVector<std::array<int, 3>> faces) {
   std::vector<int> used;
   {
     std::vector<char> is_used(P.size(), 0);
@@ -384,7 +400,7 @@ ConvexHull canonical_hull(const std::vector<Point>& P, std::vector<std::array<in
   std::vector<int> rank(P.size(), -1);
   for (size_t r = 0; r < used.size(); ++r) {
     rank[static_cast<size_t>(used[r])] = static_cast<int>(r);
-    const Point& p = P[static_cast<size_t>(used[r])];
+    const Point p = P[static_cast<size_t>(used[r])];
     hull.mesh.V.row(static_cast<Eigen::Index>(r)) << p.x(), p.y(), p.z();
   }
   for (auto& t : faces) {
@@ -413,7 +429,7 @@ ConvexHull cgal_hull(const std::vector<Point>& P) {
     position[v.idx()] = static_cast<int>(pts.size());
     pts.push_back(sm.point(v));
   }
-  std::vector<std::array<int, 3>> faces;
+  internal::HugeVector<std::array<int, 3>> faces;
   for (auto face : sm.faces()) {
     std::array<int, 3> t{};
     int k = 0;
@@ -437,20 +453,21 @@ ConvexHull convex_hull(const Vertices& points, const ConvexHullOptions& options)
   internal::validate_points(points, "convex_hull");
   if (points.rows() < 4)
     throw InvalidInputError("convex_hull: need at least 4 points, got " + std::to_string(points.rows()));
-  std::vector<Point> P;
-  P.reserve(static_cast<size_t>(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i) P.emplace_back(points(i, 0), points(i, 1), points(i, 2));
-  if (!spans_3d(P)) throw InvalidInputError("convex_hull: all points are coplanar (the hull has no volume)");
+  const PointView view(points);
+  if (!spans_3d(view)) throw InvalidInputError("convex_hull: all points are coplanar (the hull has no volume)");
   if (options.algorithm != HullAlgorithm::cgal) {
-    std::vector<std::array<int, 3>> faces;
-    if (Quickhull(P).run(faces)) {
-      ConvexHull hull = canonical_hull(P, std::move(faces));
+    internal::HugeVector<std::array<int, 3>> faces;
+    if (Quickhull(view).run(faces)) {
+      ConvexHull hull = canonical_hull(view, std::move(faces));
       hull.algorithm = HullAlgorithm::quickhull;
       return hull;
     }
     if (options.algorithm == HullAlgorithm::quickhull)
       throw SolverError("convex_hull: quickhull found its own state inconsistent (please report the input)");
   }
+  std::vector<Point> P;
+  P.reserve(static_cast<size_t>(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i) P.emplace_back(points(i, 0), points(i, 1), points(i, 2));
   return cgal_hull(P);
 }
 

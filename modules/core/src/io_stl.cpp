@@ -115,7 +115,8 @@ ParticleSet read_binary(const std::string& path, std::string_view data, const Re
         }
         F(static_cast<Eigen::Index>(t), c) = welder.insert(x[0], x[1], x[2]);
       }
-    set[0].mesh.V = Eigen::Map<const Vertices>(welder.points.data(), static_cast<Eigen::Index>(welder.points.size() / 3), 3);
+    set[0].mesh.V =
+        Eigen::Map<const Vertices>(welder.points.data(), static_cast<Eigen::Index>(welder.points.size() / 3), 3);
     return set;
   }
   RawMesh raw;

@@ -16,6 +16,7 @@
 #include "grainshape/core/checks.h"
 
 #include "grainshape/core/exceptions.h"
+#include "grainshape/support/huge_page_allocator.h"
 #include "internal/validate.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -205,7 +206,7 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
   // Faces that can intersect anything: not repeating an index, not collinear (degenerate faces are
   // counted by check_mesh).
   std::vector<char> keep(static_cast<size_t>(nf), 0);
-  std::vector<FaceBox> box(static_cast<size_t>(nf));
+  internal::HugeVector<FaceBox> box(static_cast<size_t>(nf));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nf, 4096), [&](const tbb::blocked_range<Eigen::Index>& r) {
     for (Eigen::Index f = r.begin(); f != r.end(); ++f) {
       const int i = mesh.F(f, 0), j = mesh.F(f, 1), k = mesh.F(f, 2);
@@ -280,11 +281,11 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
     std::uint64_t h = key * 0x9E3779B97F4A7C15ull;
     return static_cast<std::size_t>((h ^ (h >> 31)) & (buckets - 1));
   };
-  std::vector<std::uint32_t> start(buckets + 1, 0);
+  internal::HugeVector<std::uint32_t> start(buckets + 1, 0);
   for (int f : small) for_each_cell(f, [&](std::uint64_t key) { ++start[bucket_of(key) + 1]; });
   for (std::size_t i = 1; i <= buckets; ++i) start[i] += start[i - 1];
-  std::vector<std::uint64_t> entry_key(start[buckets]);
-  std::vector<int> entry_face(start[buckets]);
+  internal::HugeVector<std::uint64_t> entry_key(start[buckets]);
+  internal::HugeVector<int> entry_face(start[buckets]);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (int f : small)
@@ -313,27 +314,30 @@ std::int64_t count_self_intersections(const Mesh& mesh) {
       if (a.lo[k] > b.hi[k] || b.lo[k] > a.hi[k]) return false;
     return true;
   };
-  std::int64_t count = small.empty() ? 0 : tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, buckets, 256), std::int64_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::int64_t sum) {
-        for (std::size_t bk = r.begin(); bk != r.end(); ++bk)
-          for (std::uint32_t i = start[bk]; i < start[bk + 1]; ++i)
-            for (std::uint32_t j = i + 1; j < start[bk + 1]; ++j) {
-              const std::uint64_t key = entry_key[i];
-              const int f = entry_face[i], g = entry_face[j];
-              if (key != entry_key[j] || !overlap(f, g)) continue;
-              // Count the pair only in the cell of the lower corner of the boxes' intersection (a pair
-              // with a box in a single cell meets in that cell only).
-              const FaceBox &a = box[static_cast<size_t>(f)], &b = box[static_cast<size_t>(g)];
-              if (!single[static_cast<size_t>(f)] && !single[static_cast<size_t>(g)] &&
-                  key_of(cell_of(std::max(a.lo[0], b.lo[0]), 0), cell_of(std::max(a.lo[1], b.lo[1]), 1),
-                         cell_of(std::max(a.lo[2], b.lo[2]), 2)) != key)
-                continue;
-              if (pair_intersects(mesh, f, g)) ++sum;
-            }
-        return sum;
-      },
-      [](std::int64_t a, std::int64_t b) { return a + b; });
+  std::int64_t count =
+      small.empty()
+          ? 0
+          : tbb::parallel_reduce(
+                tbb::blocked_range<std::size_t>(0, buckets, 256), std::int64_t{0},
+                [&](const tbb::blocked_range<std::size_t>& r, std::int64_t sum) {
+                  for (std::size_t bk = r.begin(); bk != r.end(); ++bk)
+                    for (std::uint32_t i = start[bk]; i < start[bk + 1]; ++i)
+                      for (std::uint32_t j = i + 1; j < start[bk + 1]; ++j) {
+                        const std::uint64_t key = entry_key[i];
+                        const int f = entry_face[i], g = entry_face[j];
+                        if (key != entry_key[j] || !overlap(f, g)) continue;
+                        // Count the pair only in the cell of the lower corner of the boxes' intersection (a pair
+                        // with a box in a single cell meets in that cell only).
+                        const FaceBox &a = box[static_cast<size_t>(f)], &b = box[static_cast<size_t>(g)];
+                        if (!single[static_cast<size_t>(f)] && !single[static_cast<size_t>(g)] &&
+                            key_of(cell_of(std::max(a.lo[0], b.lo[0]), 0), cell_of(std::max(a.lo[1], b.lo[1]), 1),
+                                   cell_of(std::max(a.lo[2], b.lo[2]), 2)) != key)
+                          continue;
+                        if (pair_intersects(mesh, f, g)) ++sum;
+                      }
+                  return sum;
+                },
+                [](std::int64_t a, std::int64_t b) { return a + b; });
   entry_key = {};
   entry_face = {};
 

@@ -12,7 +12,7 @@
 
 namespace grainshape::internal {
 
-std::vector<HalfEdge> sorted_half_edges(const Triangles& F) {
+HugeVector<HalfEdge> sorted_half_edges(const Triangles& F) {
   const auto nf = F.rows();
   int max_index = -1;
   bool negative = false;
@@ -21,13 +21,14 @@ std::vector<HalfEdge> sorted_half_edges(const Triangles& F) {
       max_index = std::max(max_index, F(f, k));
       negative = negative || F(f, k) < 0;
     }
-  std::vector<HalfEdge> h;
+  HugeVector<HalfEdge> h;
   if (negative) { // not a mesh any caller should pass (they validate first); kept correct by sorting
     h.reserve(static_cast<size_t>(nf) * 3);
     for (Eigen::Index f = 0; f < nf; ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = F(f, k), b = F(f, (k + 1) % 3);
-        if (a != b) h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b});
+        if (a != b)
+          h.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b});
       }
     std::sort(h.begin(), h.end(), [](const HalfEdge& x, const HalfEdge& y) {
       return std::tie(x.lo, x.hi, x.face, x.k) < std::tie(y.lo, y.hi, y.face, y.k);
@@ -51,7 +52,8 @@ std::vector<HalfEdge> sorted_half_edges(const Triangles& F) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
       if (a == b) continue;
       const int lo = std::min(a, b);
-      h[static_cast<size_t>(fill[static_cast<size_t>(lo)]++)] = {lo, std::max(a, b), static_cast<int>(f), static_cast<std::int8_t>(k), a < b};
+      h[static_cast<size_t>(fill[static_cast<size_t>(lo)]++)] = {lo, std::max(a, b), static_cast<int>(f),
+                                                                 static_cast<std::int8_t>(k), a < b};
     }
   for (size_t v = 0; v + 1 < start.size(); ++v) {
     const auto first = h.begin() + start[v], last = h.begin() + start[v + 1];
@@ -69,7 +71,7 @@ std::vector<HalfEdge> sorted_half_edges(const Triangles& F) {
   return h;
 }
 
-EdgeSummary summarize_edges(const std::vector<HalfEdge>& h) {
+EdgeSummary summarize_edges(const HugeVector<HalfEdge>& h) {
   EdgeSummary s;
   for (size_t i = 0; i < h.size();) {
     size_t j = i;

@@ -1,6 +1,7 @@
 #pragma once
 // Edge-based connectivity queries shared by checks, repair and mass properties.
 #include "grainshape/core/mesh.h"
+#include "grainshape/support/huge_page_allocator.h"
 
 #include <cstdint>
 #include <vector>
@@ -18,7 +19,7 @@ struct HalfEdge {
 
 /// All half-edges of non-degenerate edges (v_i != v_j), sorted by (lo, hi, face, k). Linear time (a
 /// counting sort by lo, then each vertex's few edges by hi) when no index is negative.
-std::vector<HalfEdge> sorted_half_edges(const Triangles& F);
+HugeVector<HalfEdge> sorted_half_edges(const Triangles& F);
 
 struct EdgeSummary {
   std::int64_t edges = 0;        // distinct undirected edges
@@ -29,7 +30,7 @@ struct EdgeSummary {
 
 EdgeSummary summarize_edges(const Triangles& F);
 /// The same from sorted_half_edges(F), for a caller that needs the half-edges too.
-EdgeSummary summarize_edges(const std::vector<HalfEdge>& sorted);
+EdgeSummary summarize_edges(const HugeVector<HalfEdge>& sorted);
 
 /// Every edge in exactly two faces (orientation not considered).
 bool is_closed(const Triangles& F);

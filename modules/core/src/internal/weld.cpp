@@ -16,7 +16,7 @@ ExactWelder::ExactWelder(std::size_t expected) {
 }
 
 void ExactWelder::grow() {
-  std::vector<int> old(2 * slots_.size(), -1);
+  HugeVector<int> old(2 * slots_.size(), -1);
   old.swap(slots_);
   mask_ = slots_.size() - 1;
   const int n = static_cast<int>(points.size() / 3);

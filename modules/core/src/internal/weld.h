@@ -2,6 +2,7 @@
 // Clustering of (near-)coincident vertices, shared by check_mesh (counting), repair (welding) and the
 // readers (welding bit-identical corners).
 #include "grainshape/core/mesh.h"
+#include "grainshape/support/huge_page_allocator.h"
 
 #include <cstdint>
 #include <cstring>
@@ -44,7 +45,7 @@ public:
     }
   }
 
-  std::vector<double> points;
+  HugeVector<double> points;
 
 private:
   static std::uint64_t bits(double x) {
@@ -61,7 +62,7 @@ private:
   }
   void grow();
 
-  std::vector<int> slots_;
+  HugeVector<int> slots_;
   std::size_t mask_ = 0;
 };
 
