@@ -38,4 +38,13 @@ fi
   "$here/../examples/images/synthetic_sample.mhd" --limit 80 --rotations 1 \
   "$here"/../../shared/data/synthetic_grains/rock_0*.ply "$here"/../../shared/data/synthetic_grains/sh_grain_00*.ply \
   "$here"/../../shared/data/synthetic_grains/sh_grain_01*.ply
+if [ -x "$build/validation/throughput" ]; then
+  # Stage times against faces beside CGAL, Open3D and skimage, on generated inputs (65 MB STL, 54 MB image).
+  tp=$(mktemp -d)
+  "$build/validation/throughput_inputs" "$tp"
+  "$build/validation/throughput" "$here/results/throughput.csv" "$tp" --image "$tp/grains_300.mhd" --shared "$here/../../shared/data"
+  /usr/bin/python3 "$here/throughput_peers.py" "$here/results/throughput.csv" "$tp" --shared "$here/../../shared/data" --image "$tp/grains_300.mhd"
+  /usr/bin/python3 "$here/plot_throughput.py" > /dev/null
+  rm -rf "$tp"
+fi
 /usr/bin/python3 "$here/plot.py"

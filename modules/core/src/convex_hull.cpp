@@ -5,6 +5,7 @@
 
 #include "grainshape/core/exceptions.h"
 #include "grainshape/core/mass_properties.h"
+#include "grainshape/support/huge_page_allocator.h"
 #include "internal/topology.h"
 #include "internal/validate.h"
 
@@ -29,18 +30,32 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 
+// The input points as CGAL points, made on access (the hull of a large mesh then needs no copy of them).
+class PointView {
+public:
+  explicit PointView(const Vertices& V) : V_(&V) {}
+  Point operator[](size_t i) const {
+    const auto r = static_cast<Eigen::Index>(i);
+    return {(*V_)(r, 0), (*V_)(r, 1), (*V_)(r, 2)};
+  }
+  [[nodiscard]] size_t size() const { return static_cast<size_t>(V_->rows()); }
+
+private:
+  const Vertices* V_;
+};
+
 // True when the points span 3-D (exact orientation test).
-bool spans_3d(const std::vector<Point>& P) {
+bool spans_3d(const PointView& P) {
   if (P.size() < 4) return false;
-  const Point& a = P[0];
+  const Point a = P[0];
   size_t i = 1;
   while (i < P.size() && P[i] == a) ++i;
   if (i == P.size()) return false;
-  const Point& b = P[i];
+  const Point b = P[i];
   size_t j = i + 1;
   while (j < P.size() && CGAL::collinear(a, b, P[j])) ++j;
   if (j == P.size()) return false;
-  const Point& c = P[j];
+  const Point c = P[j];
   for (size_t k = j + 1; k < P.size(); ++k)
     if (CGAL::orientation(a, b, c, P[k]) != CGAL::COPLANAR) return true;
   return false;
@@ -59,11 +74,11 @@ bool spans_3d(const std::vector<Point>& P) {
 // CGAL::convex_hull_3).
 class Quickhull {
 public:
-  explicit Quickhull(const std::vector<Point>& P) : P_(P) {}
+  explicit Quickhull(const PointView& P) : P_(P) {}
 
   /// Hull facets as outward triangles of indices into P; false when no initial tetrahedron exists or
   /// a horizon is not a simple cycle (the caller then runs CGAL::convex_hull_3).
-  bool run(std::vector<std::array<int, 3>>& out) {
+  bool run(internal::HugeVector<std::array<int, 3>>& out) {
     if (!initial_simplex()) return false;
     // Facets with large outside sets first, largest first (the size is fixed when a facet is made):
     // that discards interior points early; the rest last in, first out, which keeps the work local.
@@ -71,14 +86,14 @@ public:
     std::priority_queue<std::pair<int, int>> big;
     std::vector<int> small;
     const auto schedule = [&](int f) {
-      const int count = static_cast<int>(F_[f].out.size());
+      const int count = F_[f].count;
       if (count >= large)
         big.emplace(count, f);
       else
         small.push_back(f);
     };
     for (int f = 0; f < 4; ++f)
-      if (!F_[f].out.empty()) schedule(f);
+      if (F_[f].count > 0) schedule(f);
     std::vector<int> visible, new_faces;
     std::vector<std::pair<int, int>> horizon; // (visible face, edge slot)
     std::vector<int> start_at(P_.size(), -1), end_at(P_.size(), -1);
@@ -93,8 +108,8 @@ public:
         f0 = small.back();
         small.pop_back();
       }
-      if (!F_[f0].alive || F_[f0].out.empty()) continue;
-      const Outside p = F_[f0].out[static_cast<size_t>(F_[f0].far)];
+      if (!F_[f0].alive || F_[f0].count == 0) continue;
+      const Outside p = nodes_[static_cast<size_t>(F_[f0].far)];
       ++stamp;
       seen.resize(F_.size(), 0);
       visible.assign(1, f0);
@@ -142,18 +157,20 @@ public:
       // the old hull contains every point above a visible facet that the new hull does not).
       for (int vf : visible) {
         F_[vf].alive = false;
-        for (const Outside& q : F_[vf].out)
+        for (int k = F_[vf].head; k >= 0; k = nodes_[static_cast<size_t>(k)].next) {
+          const Outside q = nodes_[static_cast<size_t>(k)]; // push() may move nodes_
           if (q.i != p.i)
             for (int nf : new_faces)
               if (double d; side(nf, q, d) == CGAL::POSITIVE) {
                 push(nf, q, d);
                 break;
               }
-        F_[vf].out.clear();
+        }
+        release(F_[vf]);
       }
       free_.insert(free_.end(), visible.begin(), visible.end()); // reused from the next round on
       for (int nf : new_faces)
-        if (!F_[nf].out.empty()) schedule(nf);
+        if (F_[nf].count > 0) schedule(nf);
     }
     out.clear();
     for (const Face& f : F_)
@@ -164,16 +181,16 @@ public:
 private:
   struct Outside {
     double x, y, z;
-    int i; ///< index into P
+    int i;         ///< index into P
+    int next = -1; ///< in nodes_: the next point of the same outside set (in the padding of the above)
   };
   struct Face {
     std::array<int, 3> v{};  ///< outward: (v1 − v0) × (v2 − v0) points out of the hull
     std::array<int, 3> nb{}; ///< nb[k]: the facet across edge (v[k], v[k+1])
     double n[3] = {0, 0, 0}; ///< that cross product in floating point
-    double m[3] = {0, 0, 0}; ///< its error bound's weights (see side())
-    double a[3] = {0, 0, 0}; ///< v0's coordinates
-    std::vector<Outside> out; ///< outside set: the points strictly above, with their coordinates
-    int far = -1;             ///< the farthest of them (position in out)
+    float m[3] = {0, 0, 0};  ///< its error bound's weights (see side()), rounded up to float
+    int head = -1, tail = -1, count = 0; ///< its outside set: a list in nodes_, in insertion order
+    int far = -1;                        ///< the farthest point of the outside set (its node)
     double far_d = 0;
     bool alive = true;
   };
@@ -187,7 +204,8 @@ private:
   // fl(n·r), a distance scaled by |n|, for the farthest point.
   CGAL::Orientation side(int f, const Outside& q, double& d) const {
     const Face& face = F_[f];
-    const double rx = q.x - face.a[0], ry = q.y - face.a[1], rz = q.z - face.a[2];
+    const Point a = P_[static_cast<size_t>(face.v[0])];
+    const double rx = q.x - a.x(), ry = q.y - a.y(), rz = q.z - a.z();
     d = face.n[0] * rx + face.n[1] * ry + face.n[2] * rz;
     const double bound = 2e-15 * (face.m[0] * std::abs(rx) + face.m[1] * std::abs(ry) + face.m[2] * std::abs(rz));
     if (bound > 1e-280 && bound < 1e280) {
@@ -202,7 +220,7 @@ private:
     return side(f, q, d);
   }
   Outside outside(int i) const {
-    const Point& Q = P_[static_cast<size_t>(i)];
+    const Point Q = P_[static_cast<size_t>(i)];
     return {Q.x(), Q.y(), Q.z(), i};
   }
 
@@ -214,19 +232,20 @@ private:
       free_.pop_back();
     Face& f = F_[static_cast<size_t>(index)];
     f.v = {a, b, c};
-    const Point &A = P_[a], &B = P_[b], &C = P_[c];
+    const Point A = P_[static_cast<size_t>(a)], B = P_[static_cast<size_t>(b)], C = P_[static_cast<size_t>(c)];
     const double ux = B.x() - A.x(), uy = B.y() - A.y(), uz = B.z() - A.z();
     const double wx = C.x() - A.x(), wy = C.y() - A.y(), wz = C.z() - A.z();
     f.n[0] = uy * wz - uz * wy;
     f.n[1] = uz * wx - ux * wz;
     f.n[2] = ux * wy - uy * wx;
-    f.m[0] = std::abs(uy * wz) + std::abs(uz * wy);
-    f.m[1] = std::abs(uz * wx) + std::abs(ux * wz);
-    f.m[2] = std::abs(ux * wy) + std::abs(uy * wx);
-    f.a[0] = A.x();
-    f.a[1] = A.y();
-    f.a[2] = A.z();
-    f.out.clear(); // a reused slot keeps its capacity
+    const double m[3] = {std::abs(uy * wz) + std::abs(uz * wy), std::abs(uz * wx) + std::abs(ux * wz),
+                         std::abs(ux * wy) + std::abs(uy * wx)};
+    for (int k = 0; k < 3; ++k) { // a larger bound only sends more tests to the exact predicate
+      f.m[k] = static_cast<float>(m[k]);
+      if (static_cast<double>(f.m[k]) < m[k]) f.m[k] = std::nextafter(f.m[k], INFINITY);
+    }
+    f.head = f.tail = -1;
+    f.count = 0;
     f.far = -1;
     f.far_d = 0;
     f.alive = true;
@@ -234,12 +253,33 @@ private:
   }
 
   void push(int f, const Outside& q, double d) {
+    int node = free_node_;
+    if (node >= 0) {
+      free_node_ = nodes_[static_cast<size_t>(node)].next;
+      nodes_[static_cast<size_t>(node)] = q;
+      nodes_[static_cast<size_t>(node)].next = -1;
+    } else {
+      node = static_cast<int>(nodes_.size());
+      nodes_.push_back(q);
+      nodes_.back().next = -1;
+    }
     Face& face = F_[f];
-    if (face.out.empty() || d > face.far_d) {
-      face.far = static_cast<int>(face.out.size());
+    if (face.count == 0 || d > face.far_d) {
+      face.far = node;
       face.far_d = d;
     }
-    face.out.push_back(q);
+    (face.tail >= 0 ? nodes_[static_cast<size_t>(face.tail)].next : face.head) = node;
+    face.tail = node;
+    ++face.count;
+  }
+
+  // Returns the face's outside set to the free list.
+  void release(Face& face) {
+    if (face.head < 0) return;
+    nodes_[static_cast<size_t>(face.tail)].next = free_node_;
+    free_node_ = face.head;
+    face.head = face.tail = -1;
+    face.count = 0;
   }
 
   double dist2(int i, int j) const { return CGAL::to_double(CGAL::squared_distance(P_[i], P_[j])); }
@@ -247,8 +287,11 @@ private:
   bool initial_simplex() {
     const int n = static_cast<int>(P_.size());
     // A hull of h ≤ n vertices has 2h − 4 facets; about as many again are made and freed on the way
-    // (their slots are reused). Reserving avoids regrowing (capped for large clouds).
-    F_.reserve(static_cast<size_t>(std::min(4 * n + 8, 1 << 16)));
+    // (their slots are reused).
+    // Reserved address space costs no memory until used: room for the largest hull of n points (2n − 4
+    // facets) and a round's new facets, so that F_ never regrows (a copy of the whole array each time).
+    F_.reserve(2 * static_cast<size_t>(n) + 1024);
+    nodes_.reserve(static_cast<size_t>(n));
     // Extremes along the axes; the farthest pair of them, the point farthest from their line, the
     // point farthest from the plane of those three.
     int ext[6] = {0, 0, 0, 0, 0, 0};
@@ -327,14 +370,20 @@ private:
     return true;
   }
 
-  const std::vector<Point>& P_;
-  std::vector<Face> F_;
+  PointView P_;
+  // Faces are plain data. Their outside sets (the points strictly above, with their coordinates) are
+  // lists in one pool of nodes: a point is in one set at a time, so the pool stays near n nodes (per-face
+  // vectors kept every capacity they ever reached, several times n in all on large hulls).
+  internal::HugeVector<Face> F_;
+  internal::HugeVector<Outside> nodes_;
+  int free_node_ = -1;
   std::vector<int> free_; // removed facets, their slots to reuse
 };
 
 // Canonical hull from points and outward triangles indexing them (unused points ignored): vertices in
 // lexicographic order, each face rotated to start at its smallest index (orientation kept), faces sorted.
-ConvexHull canonical_hull(const std::vector<Point>& P, std::vector<std::array<int, 3>> faces) {
+template <class Points>
+ConvexHull canonical_hull(const Points& P, internal::HugeVector<std::array<int, 3>> faces) {
   std::vector<int> used;
   {
     std::vector<char> is_used(P.size(), 0);
@@ -351,7 +400,7 @@ ConvexHull canonical_hull(const std::vector<Point>& P, std::vector<std::array<in
   std::vector<int> rank(P.size(), -1);
   for (size_t r = 0; r < used.size(); ++r) {
     rank[static_cast<size_t>(used[r])] = static_cast<int>(r);
-    const Point& p = P[static_cast<size_t>(used[r])];
+    const Point p = P[static_cast<size_t>(used[r])];
     hull.mesh.V.row(static_cast<Eigen::Index>(r)) << p.x(), p.y(), p.z();
   }
   for (auto& t : faces) {
@@ -380,7 +429,7 @@ ConvexHull cgal_hull(const std::vector<Point>& P) {
     position[v.idx()] = static_cast<int>(pts.size());
     pts.push_back(sm.point(v));
   }
-  std::vector<std::array<int, 3>> faces;
+  internal::HugeVector<std::array<int, 3>> faces;
   for (auto face : sm.faces()) {
     std::array<int, 3> t{};
     int k = 0;
@@ -404,20 +453,21 @@ ConvexHull convex_hull(const Vertices& points, const ConvexHullOptions& options)
   internal::validate_points(points, "convex_hull");
   if (points.rows() < 4)
     throw InvalidInputError("convex_hull: need at least 4 points, got " + std::to_string(points.rows()));
-  std::vector<Point> P;
-  P.reserve(static_cast<size_t>(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i) P.emplace_back(points(i, 0), points(i, 1), points(i, 2));
-  if (!spans_3d(P)) throw InvalidInputError("convex_hull: all points are coplanar (the hull has no volume)");
+  const PointView view(points);
+  if (!spans_3d(view)) throw InvalidInputError("convex_hull: all points are coplanar (the hull has no volume)");
   if (options.algorithm != HullAlgorithm::cgal) {
-    std::vector<std::array<int, 3>> faces;
-    if (Quickhull(P).run(faces)) {
-      ConvexHull hull = canonical_hull(P, std::move(faces));
+    internal::HugeVector<std::array<int, 3>> faces;
+    if (Quickhull(view).run(faces)) {
+      ConvexHull hull = canonical_hull(view, std::move(faces));
       hull.algorithm = HullAlgorithm::quickhull;
       return hull;
     }
     if (options.algorithm == HullAlgorithm::quickhull)
       throw SolverError("convex_hull: quickhull found its own state inconsistent (please report the input)");
   }
+  std::vector<Point> P;
+  P.reserve(static_cast<size_t>(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i) P.emplace_back(points(i, 0), points(i, 1), points(i, 2));
   return cgal_hull(P);
 }
 

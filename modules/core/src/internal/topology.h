@@ -1,6 +1,7 @@
 #pragma once
 // Edge-based connectivity queries shared by checks, repair and mass properties.
 #include "grainshape/core/mesh.h"
+#include "grainshape/support/huge_page_allocator.h"
 
 #include <cstdint>
 #include <vector>
@@ -11,13 +12,14 @@ namespace grainshape::internal {
 struct HalfEdge {
   int lo, hi;
   int face;
-  int k;        // the edge runs from corner k to corner (k+1)%3 of the face
-  bool forward; // lo → hi
+  std::int8_t k; // the edge runs from corner k to corner (k+1)%3 of the face
+  bool forward;  // lo → hi
   [[nodiscard]] int corner_of(int v) const { return 3 * face + ((v == lo) == forward ? k : (k + 1) % 3); }
 };
 
-/// All half-edges of non-degenerate edges (v_i != v_j), sorted by (lo, hi, face).
-std::vector<HalfEdge> sorted_half_edges(const Triangles& F);
+/// All half-edges of non-degenerate edges (v_i != v_j), sorted by (lo, hi, face, k). Linear time (a
+/// counting sort by lo, then each vertex's few edges by hi) when no index is negative.
+HugeVector<HalfEdge> sorted_half_edges(const Triangles& F);
 
 struct EdgeSummary {
   std::int64_t edges = 0;        // distinct undirected edges
@@ -27,6 +29,8 @@ struct EdgeSummary {
 };
 
 EdgeSummary summarize_edges(const Triangles& F);
+/// The same from sorted_half_edges(F), for a caller that needs the half-edges too.
+EdgeSummary summarize_edges(const HugeVector<HalfEdge>& sorted);
 
 /// Every edge in exactly two faces (orientation not considered).
 bool is_closed(const Triangles& F);
