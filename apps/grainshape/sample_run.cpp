@@ -273,6 +273,16 @@ void ParticleRun::finish(const char* verb, std::size_t particles, std::size_t fa
 }
 
 bool write_text_atomic(const std::string& path, const std::string& text) {
+  // Only a regular file (or a new one) is replaced by rename: /dev/null, /dev/stdout or a FIFO is written
+  // in place, never turned into a regular file.
+  std::error_code sec;
+  const auto st = std::filesystem::status(path, sec);
+  if (!sec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.flush();
+    return static_cast<bool>(out);
+  }
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

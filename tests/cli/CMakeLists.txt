@@ -56,7 +56,8 @@ foreach(case IN LISTS determinism_cases)
   set_tests_properties(cli.${case} PROPERTIES SKIP_RETURN_CODE 4 LABELS cli TIMEOUT 300)
 endforeach()
 # Runs over many particles: --jobs, --jsonl, --resume (tests/cli/sample_cli_test.py).
-foreach(case jobs_identical kill_and_resume torn_and_foreign_lines resume_usage bad_input_in_sample report report_clumps)
+foreach(case jobs_identical kill_and_resume torn_and_foreign_lines resume_usage bad_input_in_sample special_file_targets
+             report report_clumps)
   add_test(NAME cli.sample_${case}
     COMMAND ${GRAINSHAPE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sample_cli_test.py
       $<TARGET_FILE:grainshape_cli> ${GRAINSHAPE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sample_${case} ${case})

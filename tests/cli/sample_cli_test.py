@@ -140,6 +140,26 @@ def test_bad_input_in_sample():
     check(json.load(open(os.path.join(d, "r2.json"))) == doc, "resumed report differs")
 
 
+def test_special_file_targets():
+    # --json to a FIFO (like /dev/null or /dev/stdout): written in place, never replaced by a regular file
+    d = os.path.join(WORK, "special")
+    os.makedirs(d, exist_ok=True)
+    fifo = os.path.join(d, "out.fifo")
+    if os.path.exists(fifo):
+        os.remove(fifo)
+    os.mkfifo(fifo)
+    import threading
+    got = []
+    reader = threading.Thread(target=lambda: got.append(open(fifo).read()))
+    reader.start()
+    run("characterise", SAMPLE, "--labels", "1,2", "--no-roundness", "--no-inscribed-sphere", "--json", fifo, expect=0)
+    reader.join(60)
+    check(not reader.is_alive(), "nothing was written to the FIFO")
+    import stat
+    check(stat.S_ISFIFO(os.stat(fifo).st_mode), "the FIFO was replaced by a regular file")
+    check(len(json.loads(got[0])["particles"]) == 2, "the FIFO did not receive the JSON document")
+
+
 def test_report():
     # two series (a JSON report and a JSONL log of other grains); the statistics recomputed here
     d = os.path.join(WORK, "rep")
