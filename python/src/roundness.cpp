@@ -10,6 +10,8 @@
 namespace grainshape::python {
 
 void bind_roundness(py::module_& m) {
+  named_enum<OverlapMethod>(m, "OverlapMethod",
+                            {{"cones", OverlapMethod::Cones}, {"corefinement", OverlapMethod::Corefinement}});
   named_enum<CurvatureEstimator>(m, "CurvatureEstimator",
                                  {{"meyer", CurvatureEstimator::Meyer}, {"jet", CurvatureEstimator::Jet}});
   py::class_<CurvatureOptions>(m, "CurvatureOptions")
@@ -77,13 +79,15 @@ void bind_roundness(py::module_& m) {
   py::class_<HarknessZervosOptions>(m, "HarknessZervosOptions")
       .def(py::init<>())
       .def_readwrite("ellipsoid", &HarknessZervosOptions::ellipsoid)
-      .def_readwrite("ellipsoid_subdivisions", &HarknessZervosOptions::ellipsoid_subdivisions);
+      .def_readwrite("ellipsoid_subdivisions", &HarknessZervosOptions::ellipsoid_subdivisions)
+      .def_readwrite("method", &HarknessZervosOptions::method);
   py::class_<HarknessZervosAngularity>(m, "HarknessZervosAngularity")
       .def_readonly("angularity", &HarknessZervosAngularity::angularity)
       .def_readonly("overlap_ratio", &HarknessZervosAngularity::overlap_ratio)
       .def_readonly("overlap_volume", &HarknessZervosAngularity::overlap_volume)
       .def_readonly("ellipsoid_volume", &HarknessZervosAngularity::ellipsoid_volume)
-      .def_readonly("ellipsoid", &HarknessZervosAngularity::ellipsoid);
+      .def_readonly("ellipsoid", &HarknessZervosAngularity::ellipsoid)
+      .def_readonly("method", &HarknessZervosAngularity::method);
   m.def("harkness_zervos_angularity", &harkness_zervos_angularity, py::arg("mesh"),
         py::arg("options") = HarknessZervosOptions{}, release_gil());
   m.def("intersection_volume", &intersection_volume, py::arg("a"), py::arg("b"), release_gil());
