@@ -8,9 +8,11 @@
 #include "roughness_command.h"
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <iostream>
 #include <string>
 
@@ -178,6 +180,17 @@ int run(int argc, char** argv) {
     report.png = !report_no_png;
     return run_report(report);
   }
+  // --jobs N bounds every thread of the run, the stages inside one particle (jet fits, overlaps, image
+  // meshing) included, so --jobs 1 is serial; results are the same for any N.
+  std::optional<tbb::global_control> threads;
+  const auto limit_threads = [&](int jobs) {
+    if (jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
+  };
+  if (info_cmd->parsed()) limit_threads(info.jobs);
+  if (char_cmd->parsed()) limit_threads(characterise.info.jobs);
+  if (clump_cmd->parsed()) limit_threads(clump.run.jobs);
+  if (export_cmd->parsed()) limit_threads(export_options.run.jobs);
+  if (fidelity_cmd->parsed()) limit_threads(fidelity.run.jobs);
   if (info_cmd->parsed()) {
     info.self_intersections = !no_self_intersections;
     return run_info(info);
