@@ -169,6 +169,7 @@ Sphere chebyshev_centre(const ConvexHull& hull) {
   // exact (double with an error bound, rational arithmetic inside it), so the optimum is the full LP's:
   // the same radius, and the same centre wherever the optimum is unique.
   const size_t np = planes.size();
+  if (np < 4) throw SolverError(std::string(what) + ": the hull has fewer than 4 facet planes with a direction");
   std::vector<char> in(np, 0);
   std::vector<size_t> active;
   for (int i = -1; i <= 1; ++i)
