@@ -21,8 +21,4 @@ private:
   std::vector<std::vector<int>> buckets_;
 };
 
-/// Closest point on triangle abc to p (Ericson 2005, Real-Time Collision Detection, §5.1.5).
-Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                          const Eigen::Vector3d& b, const Eigen::Vector3d& c);
-
 } // namespace grainshape::internal
